@@ -1,0 +1,3 @@
+from grains.cli import main
+
+raise SystemExit(main())

@@ -1,0 +1,64 @@
+"""Load and validate a config: the JSON schema (types, ranges, unknown keys), then the
+cross-field physics checks of the parameter classes, before any expensive work starts."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import jsonschema
+import yaml
+
+from grains.errors import ConfigError
+
+SCHEMA = Path(__file__).resolve().parent / "config.schema.yaml"
+
+
+def load_schema() -> dict:
+    with open(SCHEMA) as fh:
+        return yaml.safe_load(fh)
+
+
+def _path(error: jsonschema.ValidationError) -> str:
+    return ".".join(str(p) for p in error.absolute_path) or "(top level)"
+
+
+def validate(config: dict) -> dict:
+    """Validate config against the schema, filling defaults in place; then run the physics checks.
+
+    Raises ConfigError naming the key path, the value and what is allowed.
+    """
+    schema = load_schema()
+    validator_cls = jsonschema.validators.validator_for(schema)
+    validator = _with_defaults(validator_cls)(schema)
+    errors = sorted(validator.iter_errors(config), key=lambda e: list(e.absolute_path))
+    if errors:
+        e = errors[0]
+        allowed = e.schema.get("description", "")
+        raise ConfigError(f"config {_path(e)} = {e.instance!r}: {e.message}" + (f" ({allowed})" if allowed else ""))
+    from grains.dem.packing import rain_params_from_dict
+    from grains.dem.params import DEMParams, RestCriterion
+
+    DEMParams.from_dict(config["dem"])
+    rain_params_from_dict(config["packing"]["rain"])
+    RestCriterion(**config["packing"]["rest"])
+    return config
+
+
+def _with_defaults(validator_cls):
+    """A validator that fills each property's ``default`` into the instance as it validates."""
+    validate_properties = validator_cls.VALIDATORS["properties"]
+
+    def set_defaults(validator, properties, instance, schema):
+        if isinstance(instance, dict):
+            for prop, sub in properties.items():
+                if "default" in sub and prop not in instance:
+                    instance[prop] = sub["default"]
+        yield from validate_properties(validator, properties, instance, schema)
+
+    return jsonschema.validators.extend(validator_cls, {"properties": set_defaults})
+
+
+def load(path) -> dict:
+    with open(path) as fh:
+        config = yaml.safe_load(fh) or {}
+    return validate(config)

@@ -1,0 +1,158 @@
+"""Packing generation by rainfall (Sec. II.D, "left to rest under gravity").
+
+Grain diameters are drawn from a Gaussian of mean 1 and standard deviation d_sd, truncated to
+[d_min, d_max]. Grains are inserted in batches, without overlap, at rest, in a layer at the top of
+the box; each batch falls, and the next is inserted once the layer is clear. When all grains are
+in, the packing settles until the rest criterion holds.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import logging
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numba import njit
+
+from grains.dem.integrate import Simulation
+from grains.dem.params import DEMParams, GrainParams, RestCriterion, _number, _require
+from grains.dem.rest import settle
+from grains.dem.state import GrainState
+from grains.errors import ConfigError, SimulationError
+
+LOG = logging.getLogger("grains")
+
+
+@dataclass(frozen=True)
+class RainParams:
+    """layer [d]: thickness of the insertion layer below the top wall; fraction [1]: volume
+    fraction of grains in a freshly inserted batch."""
+
+    layer: float = 10.0
+    fraction: float = 0.2
+
+    def __post_init__(self):
+        _require(_number("packing.rain.layer", self.layer) > 0, "packing.rain.layer", self.layer, "> 0")
+        _require(0 < _number("packing.rain.fraction", self.fraction) <= 0.3, "packing.rain.fraction",
+                 self.fraction, "in (0, 0.3] (random sequential addition jams near 0.38)")
+
+
+def draw_diameters(grains: GrainParams, rng: np.random.Generator) -> np.ndarray:
+    """n diameters from N(1, d_sd^2) truncated to [d_min, d_max] by rejection  [d]."""
+    if grains.d_sd == 0:
+        return np.ones(grains.n)
+    out = np.empty(0)
+    while out.size < grains.n:
+        draw = rng.normal(1.0, grains.d_sd, size=2 * (grains.n - out.size) + 16)
+        out = np.concatenate([out, draw[(draw >= grains.d_min) & (draw <= grains.d_max)]])
+    return out[: grains.n]
+
+
+@njit(cache=True)
+def _place_without_overlap(candidates, radii, old_x, old_r):
+    """Random sequential addition: accept candidates (in order) that overlap neither the accepted
+    ones nor the old grains; radii[k] is tried at the next candidate until one fits. Returns the
+    accepted positions (len(radii) at most)."""
+    out = np.empty((radii.shape[0], 3))
+    k = 0
+    for c in range(candidates.shape[0]):
+        if k == radii.shape[0]:
+            break
+        ok = True
+        for q in range(old_x.shape[0]):
+            d2 = 0.0
+            for a in range(3):
+                d = candidates[c, a] - old_x[q, a]
+                d2 += d * d
+            if d2 < (radii[k] + old_r[q]) ** 2:
+                ok = False
+                break
+        if ok:
+            for q in range(k):
+                d2 = 0.0
+                for a in range(3):
+                    d = candidates[c, a] - out[q, a]
+                    d2 += d * d
+                if d2 < (radii[k] + radii[q]) ** 2:
+                    ok = False
+                    break
+        if ok:
+            out[k] = candidates[c]
+            k += 1
+    return out[:k]
+
+
+def check_rain_fits(params: DEMParams, rain: RainParams, diameters: np.ndarray) -> None:
+    """The settled pile (at a packing fraction of 0.55, a loose bound) must stay below the layer."""
+    box = params.box
+    height = np.sum(np.pi / 6.0 * diameters**3) / (0.55 * box.L_x * box.L_y)
+    layer_bottom = box.L_z - rain.layer
+    if height > layer_bottom - 1.0:
+        raise ConfigError(f"dem.box.L_z = {box.L_z:g}: {len(diameters)} grains pile up to about {height:.3g} d, "
+                          f"which reaches the insertion layer (packing.rain.layer = {rain.layer:g} d below "
+                          f"the top); make the box taller or the layer thinner")
+
+
+def rainfall(params: DEMParams, rain: RainParams, rest: RestCriterion, seed: int, threads: int = 1):
+    """Rain params.grains.n grains into the box and let them settle; returns the Simulation at rest.
+
+    Random numbers come from np.random.default_rng(seed) only, drawn in Python (never in a
+    parallel loop): the same seed, parameters and thread count give the same packing.
+    """
+    rng = np.random.default_rng(seed)
+    diameters = draw_diameters(params.grains, rng)
+    check_rain_fits(params, rain, diameters)
+    box = params.box
+    radii = 0.5 * diameters
+    r_max = radii.max()
+    lo = np.array(box.lower) + r_max
+    hi = np.array(box.upper) - r_max
+    layer_bottom = box.L_z - rain.layer
+    lo[2] = layer_bottom + r_max
+    layer_volume = box.L_x * box.L_y * rain.layer
+    batch = max(1, int(rain.fraction * layer_volume / (np.pi / 6.0 * np.mean(diameters**3))))
+
+    sim = None
+    placed = 0
+    wait_limit = rest.max_time
+    while placed < len(radii):
+        want = radii[placed: placed + batch]
+        candidates = rng.uniform(lo, hi, size=(40 * len(want), 3))
+        if sim is None:
+            old_x, old_r = np.zeros((0, 3)), np.zeros(0)
+        else:
+            near = sim.x[:, 2] + sim.r > layer_bottom
+            old_x, old_r = sim.x[near], sim.r[near]
+        x = _place_without_overlap(candidates, want, old_x, old_r)
+        if len(x) == 0:
+            raise SimulationError(f"rainfall: no room for grain {placed} in the insertion layer "
+                                  f"z in [{layer_bottom:g}, {box.L_z:g}]")
+        new_r = want[: len(x)]
+        if sim is None:
+            sim = Simulation(params, GrainState.at_rest(x, new_r), threads=threads)
+            sim.f[:, 2] = -(2.0 * new_r) ** 3 * params.numerics.gravity
+        else:
+            sim.add_grains(x, new_r)
+        placed += len(x)
+        LOG.info("rainfall: %d of %d grains inserted at t = %.2f", placed, len(radii), sim.t)
+        if placed < len(radii):
+            chunk = max(1, int(round(0.25 / params.numerics.dt)))
+            t0 = sim.t
+            while np.max(sim.x[:, 2] + sim.r) > layer_bottom:
+                sim.advance(chunk)
+                if sim.t - t0 > wait_limit:
+                    raise SimulationError(f"rainfall: the insertion layer z > {layer_bottom:g} did not clear "
+                                          f"within rest.max_time = {wait_limit:g}")
+    took = settle(sim, rest, what="rainfall packing")
+    LOG.info("rainfall: at rest at t = %.2f after settling for %.2f", sim.t, took)
+    return sim
+
+
+def rain_params_from_dict(d: dict) -> RainParams:
+    names = {f.name for f in dataclasses.fields(RainParams)}
+    bad = set(d) - names
+    if bad:
+        raise ConfigError(f"packing.rain: unknown keys {sorted(bad)}; allowed: {sorted(names)}")
+    return RainParams(**d)

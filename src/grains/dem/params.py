@@ -1,0 +1,254 @@
+"""Frozen parameters of a DEM run, checked once, with derived quantities computed by functions.
+
+All values are in the paper's reduced units (Sec. II.D): lengths in d, masses in m, time in
+sqrt(d/g), forces in m g. The allowed ranges are checked here, next to the physics, and every
+refusal names the field, the value and what is allowed.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass, field
+
+from grains.errors import ConfigError
+
+
+def _require(ok: bool, name: str, value, allowed: str) -> None:
+    if not ok:
+        raise ConfigError(f"{name} = {value!r}: must be {allowed}")
+
+
+def _number(name: str, value) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        raise ConfigError(f"{name} = {value!r}: must be a finite number")
+    return float(value)
+
+
+def restitution_log_factor(e: float) -> float:
+    """beta = -ln(e) / sqrt(pi^2 + ln(e)^2), so that eta_n = 2 beta sqrt(m_eff k_n)  [1]."""
+    ln_e = math.log(e)
+    return -ln_e / math.sqrt(math.pi**2 + ln_e**2)
+
+
+@dataclass(frozen=True)
+class ContactParams:
+    """The contact law of Sec. II.D, shared by grain-grain and grain-wall contacts.
+
+    k_n [m g / d] normal stiffness; e [1] restitution, in (0, 1]; mu [1] Coulomb friction;
+    k_t [m g / d] tangential stiffness, 2/7 k_n when None (equal normal and tangential
+    oscillation frequencies of a solid sphere); damping_t [1] tangential dashpot as a fraction
+    of the normal one of the same contact (LAMMPS gran/hooke/history uses 1/2).
+    """
+
+    k_n: float = 1.0e4
+    e: float = 0.86
+    mu: float = 0.1
+    k_t: float | None = None
+    damping_t: float = 0.5
+
+    def __post_init__(self):
+        _require(_number("dem.contact.k_n", self.k_n) > 0, "dem.contact.k_n", self.k_n, "> 0")
+        _require(0 < _number("dem.contact.e", self.e) <= 1, "dem.contact.e", self.e, "in (0, 1]")
+        _require(_number("dem.contact.mu", self.mu) >= 0, "dem.contact.mu", self.mu, ">= 0")
+        if self.k_t is not None:
+            _require(_number("dem.contact.k_t", self.k_t) > 0, "dem.contact.k_t", self.k_t, "> 0 (or null)")
+        _require(_number("dem.contact.damping_t", self.damping_t) >= 0, "dem.contact.damping_t",
+                 self.damping_t, ">= 0")
+
+    @property
+    def k_tangential(self) -> float:
+        """k_t [m g / d]: the configured value, or 2/7 k_n."""
+        return self.k_n * 2.0 / 7.0 if self.k_t is None else float(self.k_t)
+
+    def normal_damping(self, m_eff: float) -> float:
+        """eta_n = 2 beta sqrt(m_eff k_n) giving restitution e to a contact of effective mass m_eff
+        [m sqrt(g/d)]; m_eff [m]."""
+        return 2.0 * restitution_log_factor(self.e) * math.sqrt(m_eff * self.k_n)
+
+    def collision_time(self, m_eff: float) -> float:
+        """Duration of a binary collision of the damped linear spring, pi / sqrt(k/m - (eta/2m)^2)
+        [sqrt(d/g)]; m_eff [m]."""
+        eta = self.normal_damping(m_eff)
+        return math.pi / math.sqrt(self.k_n / m_eff - (eta / (2.0 * m_eff)) ** 2)
+
+
+@dataclass(frozen=True)
+class GrainParams:
+    """Number of grains and their Gaussian diameter distribution (mean 1 d), truncated to
+    [d_min, d_max]. A grain of diameter D has mass D^3 [m]."""
+
+    n: int = 7500
+    d_sd: float = 0.11
+    d_min: float = 0.8
+    d_max: float = 1.2
+
+    def __post_init__(self):
+        _require(isinstance(self.n, int) and not isinstance(self.n, bool) and self.n >= 1,
+                 "dem.grains.n", self.n, "an integer >= 1")
+        _require(_number("dem.grains.d_sd", self.d_sd) >= 0, "dem.grains.d_sd", self.d_sd, ">= 0")
+        _require(0 < _number("dem.grains.d_min", self.d_min) <= 1, "dem.grains.d_min", self.d_min, "in (0, 1]")
+        _require(_number("dem.grains.d_max", self.d_max) >= 1, "dem.grains.d_max", self.d_max, ">= 1")
+        if self.d_sd == 0:
+            _require(self.d_min <= 1 <= self.d_max, "dem.grains.d_min", self.d_min, "<= 1 <= d_max")
+
+
+@dataclass(frozen=True)
+class BoxParams:
+    """The cell: x in [-L_x/2, L_x/2], y in [-L_y/2, L_y/2], z in [0, L_z]; origin at the centre of
+    the bottom wall [d]."""
+
+    L_x: float = 10.0
+    L_y: float = 20.0
+    L_z: float = 50.0
+
+    def __post_init__(self):
+        for name in ("L_x", "L_y", "L_z"):
+            value = getattr(self, name)
+            _require(_number(f"dem.box.{name}", value) > 0, f"dem.box.{name}", value, "> 0")
+
+    @property
+    def lower(self) -> tuple[float, float, float]:
+        return (-0.5 * self.L_x, -0.5 * self.L_y, 0.0)
+
+    @property
+    def upper(self) -> tuple[float, float, float]:
+        return (0.5 * self.L_x, 0.5 * self.L_y, self.L_z)
+
+    @property
+    def volume(self) -> float:
+        return self.L_x * self.L_y * self.L_z
+
+
+@dataclass(frozen=True)
+class FocusedForce:
+    """The localized force of Sec. II.D, f = F exp(-x^2/2s_x^2 - y^2/2s_y^2 - z^2/2s_z^2) e_z on each
+    grain's centre, origin at the centre of the bottom wall. F [m g]; sigma [d]. P_DEM = sqrt(F)."""
+
+    sigma_x: float = 1.0
+    sigma_y: float = 1.0
+    sigma_z: float = 2.5
+
+    def __post_init__(self):
+        for name in ("sigma_x", "sigma_y", "sigma_z"):
+            value = getattr(self, name)
+            _require(_number(f"dem.focus.{name}", value) > 0, f"dem.focus.{name}", value, "> 0")
+
+
+@dataclass(frozen=True)
+class NumericsParams:
+    """Time step and guards.
+
+    dt [sqrt(d/g)]; skin [d] Verlet skin of the neighbour list; max_dt_fraction [1]: dt must
+    not exceed this fraction of the shortest collision time; max_overlap [1]: a run stops when an
+    overlap exceeds this fraction of the smaller radius of the contact; gravity [g] along -z.
+    """
+
+    dt: float = 5.0e-4
+    skin: float = 0.2
+    max_dt_fraction: float = 0.05
+    max_overlap: float = 0.25
+    gravity: float = 1.0
+
+    def __post_init__(self):
+        _require(_number("dem.numerics.dt", self.dt) > 0, "dem.numerics.dt", self.dt, "> 0")
+        _require(_number("dem.numerics.skin", self.skin) > 0, "dem.numerics.skin", self.skin, "> 0")
+        _require(0 < _number("dem.numerics.max_dt_fraction", self.max_dt_fraction) <= 0.3,
+                 "dem.numerics.max_dt_fraction", self.max_dt_fraction,
+                 "in (0, 0.3] (velocity Verlet is unstable beyond 2/omega_0 = 0.64 t_c)")
+        _require(0 < _number("dem.numerics.max_overlap", self.max_overlap) < 1,
+                 "dem.numerics.max_overlap", self.max_overlap, "in (0, 1)")
+        _require(_number("dem.numerics.gravity", self.gravity) >= 0, "dem.numerics.gravity",
+                 self.gravity, ">= 0")
+
+
+@dataclass(frozen=True)
+class RestCriterion:
+    """When a packing is "at rest": the largest translational speed below max_speed [sqrt(g d)]
+    and the mean translational kinetic energy per grain below ke_per_grain [m g d], checked every
+    check_every [sqrt(d/g)], for hold consecutive checks; a run that is not at rest after
+    max_time [sqrt(d/g)] stops with an error.
+
+    Spins are left out on purpose: with no rolling or twisting resistance, a grain resting on a
+    single contact can spin about the contact normal with nothing to damp it.
+    """
+
+    max_speed: float = 1.0e-3
+    ke_per_grain: float = 1.0e-8
+    check_every: float = 0.25
+    hold: int = 2
+    max_time: float = 200.0
+
+    def __post_init__(self):
+        for name in ("max_speed", "ke_per_grain", "check_every", "max_time"):
+            value = getattr(self, name)
+            _require(_number(f"rest.{name}", value) > 0, f"rest.{name}", value, "> 0")
+        _require(isinstance(self.hold, int) and self.hold >= 1, "rest.hold", self.hold, "an integer >= 1")
+
+
+@dataclass(frozen=True)
+class DEMParams:
+    """Everything that defines the physics and numerics of a run."""
+
+    contact: ContactParams = field(default_factory=ContactParams)
+    grains: GrainParams = field(default_factory=GrainParams)
+    box: BoxParams = field(default_factory=BoxParams)
+    focus: FocusedForce = field(default_factory=FocusedForce)
+    numerics: NumericsParams = field(default_factory=NumericsParams)
+
+    def __post_init__(self):
+        check_box_holds_grains(self.box, self.grains)
+        check_time_step(self.numerics, self.contact, self.grains)
+
+    @classmethod
+    def from_dict(cls, d: dict) -> "DEMParams":
+        """Build from a nested dict (a config section); unknown keys are refused."""
+        parts = {"contact": ContactParams, "grains": GrainParams, "box": BoxParams,
+                 "focus": FocusedForce, "numerics": NumericsParams}
+        unknown = set(d) - set(parts)
+        if unknown:
+            raise ConfigError(f"dem: unknown keys {sorted(unknown)}; allowed: {sorted(parts)}")
+        kwargs = {}
+        for key, kind in parts.items():
+            sub = dict(d.get(key, {}))
+            names = {f.name for f in dataclasses.fields(kind)}
+            bad = set(sub) - names
+            if bad:
+                raise ConfigError(f"dem.{key}: unknown keys {sorted(bad)}; allowed: {sorted(names)}")
+            kwargs[key] = kind(**sub)
+        return cls(**kwargs)
+
+    def to_dict(self) -> dict:
+        return dataclasses.asdict(self)
+
+
+def check_box_holds_grains(box: BoxParams, grains: GrainParams) -> None:
+    """The box must fit the largest grain along each axis and hold the grains' volume at a random
+    close packing fraction of 0.64."""
+    for name in ("L_x", "L_y", "L_z"):
+        value = getattr(box, name)
+        if value <= grains.d_max:
+            raise ConfigError(f"dem.box.{name} = {value:g}: must exceed the largest diameter "
+                              f"dem.grains.d_max = {grains.d_max:g}")
+    grain_volume = grains.n * math.pi / 6.0 * (1.0 + 3.0 * grains.d_sd**2)  # <D^3> ~ 1 + 3 sd^2
+    if grain_volume > 0.64 * box.volume:
+        raise ConfigError(f"dem.grains.n = {grains.n}: {grain_volume:.4g} d^3 of grains cannot fit in "
+                          f"the {box.L_x:g} x {box.L_y:g} x {box.L_z:g} box (at most 0.64 x "
+                          f"{box.volume:.4g} d^3)")
+
+
+def shortest_collision(contact: ContactParams, grains: GrainParams) -> tuple[float, str]:
+    """Shortest collision time among the contacts the size range allows [sqrt(d/g)], and which:
+    two grains of diameter d_min (m_eff = d_min^3 / 2) collide faster than one such grain and a wall."""
+    m_min = grains.d_min**3
+    return contact.collision_time(0.5 * m_min), f"two grains of diameter d_min = {grains.d_min:g}"
+
+
+def check_time_step(numerics: NumericsParams, contact: ContactParams, grains: GrainParams) -> None:
+    """Refuse dt > max_dt_fraction x the shortest collision time, naming the pair and the limit."""
+    t_c, pair = shortest_collision(contact, grains)
+    limit = numerics.max_dt_fraction * t_c
+    if numerics.dt > limit:
+        raise ConfigError(f"dem.numerics.dt = {numerics.dt:g}: must be <= {limit:.4g}, "
+                          f"{numerics.max_dt_fraction:g} x the collision time {t_c:.4g} of {pair} "
+                          f"(k_n = {contact.k_n:g}, e = {contact.e:g})")

@@ -1,0 +1,50 @@
+""""At rest": the criterion of the config, and advancing a run until it holds."""
+
+from __future__ import annotations
+
+import logging
+import math
+
+import numpy as np
+
+from grains.dem.params import RestCriterion
+from grains.errors import SimulationError
+
+LOG = logging.getLogger("grains")
+
+
+def translational_motion(sim) -> tuple[float, float]:
+    """Largest translational speed [sqrt(g d)] and mean translational kinetic energy per grain [m g d]."""
+    speed2 = np.einsum("ij,ij->i", sim.v, sim.v)
+    return float(np.sqrt(speed2.max())), float(0.5 * np.sum(sim.m * speed2) / sim.n)
+
+
+def is_still(sim, rest: RestCriterion) -> bool:
+    speed, ke = translational_motion(sim)
+    return speed < rest.max_speed and ke < rest.ke_per_grain
+
+
+def settle(sim, rest: RestCriterion, what: str = "packing", min_time: float = 0.0) -> float:
+    """Advance until the criterion holds at rest.hold consecutive checks (and at least min_time has
+    passed); returns the time it took [sqrt(d/g)]. Raises SimulationError after rest.max_time."""
+    dt = sim.params.numerics.dt
+    chunk = max(1, int(round(rest.check_every / dt)))
+    t0 = sim.t
+    held = 0
+    while True:
+        sim.advance(chunk)
+        elapsed = sim.t - t0
+        held = held + 1 if is_still(sim, rest) else 0
+        if held >= rest.hold and elapsed >= min_time:
+            return elapsed
+        if elapsed > rest.max_time:
+            speed, ke = translational_motion(sim)
+            g = int(np.argmax(np.einsum("ij,ij->i", sim.v, sim.v)))
+            raise SimulationError(
+                f"{what} not at rest after {elapsed:.4g} sqrt(d/g) (rest.max_time = {rest.max_time:g}): "
+                f"largest speed {speed:.3g} (grain {g} at {np.round(sim.x[g], 3).tolist()}) against "
+                f"rest.max_speed = {rest.max_speed:g}, kinetic energy per grain {ke:.3g} against "
+                f"rest.ke_per_grain = {rest.ke_per_grain:g}")
+        if math.isclose(elapsed % 10.0, 0.0, abs_tol=0.5 * rest.check_every):
+            speed, ke = translational_motion(sim)
+            LOG.info("%s settling: t = %.1f, max speed %.3g, KE/grain %.3g", what, sim.t, speed, ke)

@@ -1,0 +1,175 @@
+"""The only netCDF reader and writer of the project.
+
+Every dataset is written to a temporary name in the target folder and renamed, so that a killed
+job never leaves a half-written file where a good one was. Every variable must carry ``units``
+and ``long_name``; reduced quantities are plain numbers (``units = "1"``) with their scale in the
+non-standard attribute ``reduced_units`` (see :mod:`grains.units`). Global attributes record the
+provenance: the parameters as canonical JSON, package version and source hash, versions of the
+numerical stack, seed and thread count.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import datetime as _dt
+import json
+import logging
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+import grains
+from grains import units
+
+ENGINE = "netcdf4"
+COMPRESSION = {"zlib": True, "complevel": 3, "shuffle": True}
+LOG = logging.getLogger("grains")
+
+
+def reduced(long_name: str, scale: str) -> dict:
+    """Attributes of a quantity in reduced units: ``units = "1"``, scale in ``reduced_units``."""
+    return {"long_name": long_name, "units": units.DIMENSIONLESS, "reduced_units": scale}
+
+
+def plain(long_name: str, unit: str = "1") -> dict:
+    """Attributes of a pure number or an SI quantity (UDUNITS string)."""
+    return {"long_name": long_name, "units": unit}
+
+
+def canonical_json(obj) -> str:
+    """Stable JSON: sorted keys, no whitespace, no NaN; numpy scalars become Python numbers."""
+
+    def default(o):
+        if isinstance(o, np.generic):
+            return o.item()
+        if isinstance(o, np.ndarray):
+            return o.tolist()
+        raise TypeError(f"cannot write {type(o).__name__} into provenance JSON")
+
+    return json.dumps(obj, sort_keys=True, separators=(",", ":"), allow_nan=False, default=default)
+
+
+def package_versions() -> dict[str, str]:
+    """Versions of the numerical stack that made an output."""
+    import matplotlib
+    import netCDF4
+    import numba
+
+    return {
+        "python": sys.version.split()[0],
+        "numpy": np.__version__,
+        "numba": numba.__version__,
+        "xarray": xr.__version__,
+        "netCDF4": netCDF4.__version__,
+        "hdf5": netCDF4.__hdf5libversion__,
+        "matplotlib": matplotlib.__version__,
+    }
+
+
+def git_describe() -> str:
+    """``git describe --always --dirty`` of the checkout holding the package, or "unknown"."""
+    try:
+        out = subprocess.run(
+            ["git", "describe", "--always", "--dirty"],
+            cwd=Path(grains.__file__).parent,
+            capture_output=True,
+            text=True,
+            timeout=10,
+            check=True,
+        )
+        return out.stdout.strip() or "unknown"
+    except (OSError, subprocess.SubprocessError):
+        return "unknown"
+
+
+def provenance(params: dict | None = None, *, seed: int | None = None, threads: int | None = None,
+               title: str = "", extra: dict | None = None) -> dict:
+    """Global attributes recording what made a dataset (all values strings or numbers)."""
+    attrs = {
+        "Conventions": "CF-1.11",
+        "title": title,
+        "source": f"grains {grains.__version__} (source {grains.SOURCE_HASH}, git {git_describe()})",
+        "grains_version": grains.__version__,
+        "grains_source_hash": grains.SOURCE_HASH,
+        "package_versions": canonical_json(package_versions()),
+        "references": "P. Lidon, N. Taberlet, S. Manneville, Grains unchained: local fluidization of a "
+        "granular packing by focused ultrasound, Soft Matter (2016)",
+        "history": f"{_dt.datetime.now(_dt.timezone.utc).isoformat(timespec='seconds')} grains",
+    }
+    if params is not None:
+        attrs["params"] = canonical_json(params)
+    if seed is not None:
+        attrs["seed"] = int(seed)
+    if threads is not None:
+        attrs["threads"] = int(threads)
+    for key, value in (extra or {}).items():
+        attrs[key] = canonical_json(value) if isinstance(value, (dict, list, tuple)) else value
+    return attrs
+
+
+def check_attributes(ds: xr.Dataset) -> None:
+    """Refuse a dataset with a variable or coordinate lacking ``units`` or ``long_name``."""
+    missing = [
+        f"{name} ({', '.join(k for k in ('units', 'long_name') if k not in var.attrs)})"
+        for name, var in ds.variables.items()
+        if not {"units", "long_name"} <= set(var.attrs)
+    ]
+    if missing:
+        raise ValueError("variables without units/long_name: " + "; ".join(missing))
+
+
+def write(ds: xr.Dataset, path, *, attrs: dict | None = None) -> Path:
+    """Write ``ds`` atomically to ``path`` (temporary file in the same folder, then rename).
+
+    Lossless zlib compression on every numeric variable, no fill value on floats (missing
+    values are impossible in our outputs). ``attrs`` are merged into the global attributes.
+    """
+    check_attributes(ds)
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    ds = ds.copy()
+    ds.attrs.update(attrs or {})
+    encoding = {}
+    for name, var in ds.variables.items():
+        enc = {}
+        if var.dtype.kind in "fiub" and var.ndim > 0:
+            enc.update(COMPRESSION)
+        if var.dtype.kind == "f":
+            enc["_FillValue"] = None
+        encoding[name] = enc
+    tmp = path.with_name(f".{path.name}.tmp-{os.getpid()}")
+    try:
+        ds.to_netcdf(tmp, engine=ENGINE, format="NETCDF4", encoding=encoding)
+        os.replace(tmp, path)
+    finally:
+        with contextlib.suppress(FileNotFoundError):
+            tmp.unlink()
+    return path
+
+
+def read(path) -> xr.Dataset:
+    """Read a dataset fully into memory and close the file (no lazy handles survive)."""
+    with xr.open_dataset(path, engine=ENGINE, decode_timedelta=False, decode_times=False) as ds:
+        return ds.load()
+
+
+@contextlib.contextmanager
+def logging_to(path):
+    """Send the package's log records (progress, costs) to ``path`` for the duration of a job."""
+    Path(path).parent.mkdir(parents=True, exist_ok=True)
+    handler = logging.FileHandler(path, mode="w")
+    handler.setFormatter(logging.Formatter("%(asctime)s %(levelname)s %(message)s"))
+    LOG.addHandler(handler)
+    LOG.setLevel(logging.INFO)
+    try:
+        yield LOG
+    except BaseException:
+        LOG.exception("job failed")
+        raise
+    finally:
+        LOG.removeHandler(handler)
+        handler.close()

@@ -1,0 +1,147 @@
+"""The contact law against closed forms (Sec. II.D; MFiX DEM01-05 and LAMMPS analytic checks)."""
+
+import math
+
+import numpy as np
+import pytest
+
+from grains.dem.contacts import contact_force
+from grains.dem.params import ContactParams
+
+from .scenes import pair_overlap, scene
+
+E = 0.86
+K_N = 1.0e4
+
+
+@pytest.mark.parametrize("r_i, r_j", [(0.5, 0.5), (0.4, 0.6), (0.4, 0.4), (0.6, 0.45)])
+@pytest.mark.parametrize("speed", [0.1, 1.0, 4.0])
+def test_head_on_rebound_gives_e_and_the_collision_time_for_any_pair(r_i, r_j, speed):
+    """Every pair rebounds with e whatever the sizes (per-contact damping from m_eff).
+
+    e within 1 % (the finite time step shifts e by ~0.3 % at dt = 5e-4, dem.md sec. 2.3);
+    contact duration within 2 dt of pi / sqrt(k/m_eff - (eta/2 m_eff)^2) (contact starts and ends
+    between steps); momentum conserved to rounding (1e-12 relative): each pair force is applied
+    once to i and its negative to j.
+    """
+    gap = 0.05
+    sim = scene([[-r_i - gap, 0, 10], [r_j + gap, 0, 10]], [r_i, r_j],
+                v=[[speed / 2, 0, 0], [-speed / 2, 0, 0]], gravity=0.0, k_n=K_N, e=E, mu=0.1)
+    m_i, m_j = sim.m
+    p0 = m_i * sim.v[0, 0] + m_j * sim.v[1, 0]
+    dt = sim.params.numerics.dt
+    steps_in_contact = 0
+    while True:
+        sim.advance(1)
+        if pair_overlap(sim) > 0:
+            steps_in_contact += 1
+        elif steps_in_contact:
+            break
+    rebound = (sim.v[1, 0] - sim.v[0, 0]) / speed
+    assert rebound == pytest.approx(E, rel=1e-2)
+    m_eff = m_i * m_j / (m_i + m_j)
+    t_c = ContactParams(k_n=K_N, e=E).collision_time(m_eff)
+    assert abs(steps_in_contact * dt - t_c) <= 2 * dt
+    p1 = m_i * sim.v[0, 0] + m_j * sim.v[1, 0]
+    assert abs(p1 - p0) <= 1e-12 * (m_i + m_j) * speed
+
+
+@pytest.mark.parametrize("radius", [0.5, 0.4])
+def test_wall_bounce_heights_follow_e_squared(radius):
+    """MFiX DEM02: h_k = r + e^(2k) (h_0 - r). 1.5 % as in LAMMPS' dem02 check (gravity acts
+    during the contact, and the apex is sampled once per step)."""
+    h0 = 5.0
+    sim = scene([[0, 0, h0]], [radius], k_n=K_N, e=E, mu=0.1)
+    apexes, rising, previous = [], False, h0
+    while len(apexes) < 3:
+        sim.advance(1)
+        z = sim.x[0, 2]
+        if sim.v[0, 2] > 0:
+            rising = True
+        elif rising:
+            apexes.append(max(z, previous))
+            rising = False
+        previous = z
+    for k, h in enumerate(apexes, start=1):
+        assert h == pytest.approx(radius + E ** (2 * k) * (h0 - radius), rel=1.5e-2)
+
+
+def test_sliding_grain_starts_rolling_at_5_7_of_its_speed():
+    """MFiX DEM04: a grain sliding on the floor decelerates at mu g until t_s = 2 u0 / (7 mu g),
+    then rolls at u = 5/7 u0 with omega = u / r. 1 % (the tangential spring rings after sticking
+    with an amplitude of ~mu g / omega_t ~ 1e-3 u0)."""
+    mu, u0, r = 0.1, 1.0, 0.5
+    z_rest = r - (2 * r) ** 3 / K_N                    # resting overlap m g / k_n
+    sim = scene([[-8, 0, z_rest]], [r], v=[[u0, 0, 0]], k_n=K_N, e=E, mu=mu)
+    dt = sim.params.numerics.dt
+    t_s = 2 * u0 / (7 * mu)
+    sim.advance(int(round(0.5 * t_s / dt)))
+    assert sim.v[0, 0] == pytest.approx(u0 - mu * 0.5 * t_s, rel=1e-2)
+    slip_end = None
+    while sim.t < 1.5 * t_s:
+        sim.advance(1)
+        slip = sim.v[0, 0] - sim.x[0, 2] * sim.w[0, 1]   # contact point speed; the lever is the gap z
+        if slip_end is None and abs(slip) < 1e-3 * u0:
+            slip_end = sim.t
+    assert slip_end == pytest.approx(t_s, rel=1e-2)
+    u = sim.v[0, 0]
+    assert u == pytest.approx(5 / 7 * u0, rel=1e-2)
+    assert sim.w[0, 1] * r == pytest.approx(u, rel=1e-2)
+
+
+@pytest.mark.parametrize("vx, vz", [(1.0, 0.5), (2.0, 0.3)])
+def test_oblique_wall_impact_in_gross_sliding(vx, vz):
+    """LAMMPS oblique_impact: when v_x / v_z > 7/2 mu (1+e) the grain slides through the whole
+    contact: v_x' = v_x - mu (1+e) v_z and omega' = 5/2 mu (1+e) v_z / r. 1 % (friction acts
+    against |F_n|, which includes the short attractive tail of the damped spring)."""
+    mu, r = 0.1, 0.5
+    assert vx / vz > 3.5 * mu * (1 + E)
+    sim = scene([[-5, 0, r + 0.02]], [r], v=[[vx, 0, -vz]], gravity=0.0, k_n=K_N, e=E, mu=mu)
+    touched = False
+    while True:
+        sim.advance(1)
+        if sim.x[0, 2] < r:
+            touched = True
+        elif touched:
+            break
+    assert sim.v[0, 2] == pytest.approx(E * vz, rel=1e-2)
+    assert sim.v[0, 0] == pytest.approx(vx - mu * (1 + E) * vz, rel=1e-2)
+    assert sim.w[0, 1] == pytest.approx(2.5 * mu * (1 + E) * vz / r, rel=1e-2)
+
+
+def _rotation(axis, angle):
+    axis = np.asarray(axis, float) / np.linalg.norm(axis)
+    K = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
+    return np.eye(3) + math.sin(angle) * K + (1 - math.cos(angle)) * K @ K
+
+
+@pytest.mark.parametrize("axis", [(0, 0, 1), (1, 0, 0), (1, 2, 3)])
+def test_rigidly_rotating_pair_keeps_its_spring(axis):
+    """A touching pair turning rigidly (x_i - x_j = dist R(t) n0, v_i - v_j = Omega x (x_i - x_j),
+    w_i = w_j = Omega) has zero contact slip; its loaded spring must stay in the tangent plane
+    (1e-12 of its length) and keep its length (1e-12, rounding), and turn with the pair (1e-3 rad
+    over a quarter turn: the spring is carried by one projection and one small-angle twist per
+    step, a first-order rotation)."""
+    r_i, r_j, delta = 0.5, 0.4, 0.01
+    dist = r_i + r_j - delta
+    l_i, l_j = r_i - delta / 2, r_j - delta / 2
+    omega = 2.0 * np.asarray(axis, float) / np.linalg.norm(axis)
+    n0 = np.array([1.0, 0.0, 0.0]) if abs(axis[0]) < 1 else np.array([0.0, 1.0, 0.0])
+    n0 = n0 - np.dot(n0, omega) * omega / np.dot(omega, omega) + 0.3 * omega / np.linalg.norm(omega)
+    n0 /= np.linalg.norm(n0)
+    xi0 = np.cross(n0, [0.3, 0.5, 0.7])
+    xi0 *= 1e-3 / np.linalg.norm(xi0)
+    xi = xi0.reshape(1, 3).copy()
+    dt, steps = 1.0e-4, int(round(0.5 * np.pi / np.linalg.norm(omega) / 1.0e-4))
+    c = ContactParams(k_n=K_N, e=E, mu=1.0e3)
+    for s in range(1, steps + 1):
+        n = _rotation(omega, np.linalg.norm(omega) * s * dt) @ n0
+        dv = np.cross(omega, dist * n)
+        contact_force(xi, 0, n[0], n[1], n[2], delta, l_i, l_j, dv[0], dv[1], dv[2],
+                      *omega, *omega, dt, K_N, 0.0, c.k_tangential, 0.0, c.mu)
+    spring = xi[0]
+    assert abs(np.dot(spring, n)) <= 1e-12 * np.linalg.norm(xi0)
+    assert np.linalg.norm(spring) == pytest.approx(np.linalg.norm(xi0), rel=1e-12)
+    expected = _rotation(omega, np.linalg.norm(omega) * steps * dt) @ xi0
+    angle = math.acos(min(1.0, np.dot(spring, expected) / np.dot(xi0, xi0)))
+    assert angle < 1e-3

@@ -1,0 +1,113 @@
+"""Velocity Verlet, energy, determinism and restarts."""
+
+import numpy as np
+import pytest
+
+from grains import io
+from grains.dem.integrate import Simulation
+from grains.dem.params import BoxParams, ContactParams, DEMParams, GrainParams
+from grains.dem.state import GrainState
+
+from .scenes import scene
+
+
+def test_free_fall_is_exact():
+    """MFiX DEM01: z = z0 + v0 t - g t^2 / 2, v = v0 - g t. Velocity Verlet is exact for a
+    constant force, so only rounding remains (1e-12 relative)."""
+    z0, v0 = 15.0, 0.7
+    sim = scene([[0, 0, z0]], [0.5], v=[[0.2, 0, v0]])
+    sim.advance(4000)
+    t = sim.t
+    assert t == pytest.approx(2.0, rel=1e-12)
+    assert sim.x[0, 2] == pytest.approx(z0 + v0 * t - 0.5 * t**2, rel=1e-12)
+    assert sim.v[0, 2] == pytest.approx(v0 - t, rel=1e-12)
+    assert sim.x[0, 0] == pytest.approx(0.2 * t, rel=1e-12)
+
+
+def _elastic_energy(sim) -> float:
+    """1/2 k_n delta^2 over pairs and walls plus 1/2 k_t xi^2 over springs [m g d]."""
+    c = sim.params.contact
+    d = np.linalg.norm(sim.x[:, None] - sim.x[None], axis=2)
+    overlap = np.triu(sim.r[:, None] + sim.r[None] - d, 1)
+    energy = 0.5 * c.k_n * np.sum(overlap[overlap > 0] ** 2)
+    gaps = np.concatenate([sim.x - sim.lower, sim.upper - sim.x], axis=1)
+    wall = sim.r[:, None] - gaps
+    energy += 0.5 * c.k_n * np.sum(wall[wall > 0] ** 2)
+    return energy + 0.5 * c.k_tangential * (np.sum(sim.xi**2) + np.sum(sim.wxi**2))
+
+
+def test_elastic_frictionless_gas_conserves_energy():
+    """e = 1, mu = 0, no gravity: kinetic + elastic energy drifts by less than 1e-3 over > 1,000
+    grain-grain collisions at dt = 5e-4 (velocity Verlet is symplectic; the force is continuous
+    at contact). Collisions are counted as new contacts in samples 20 steps apart (a collision
+    lasts ~45 steps)."""
+    rng = np.random.default_rng(3)
+    grid = np.arange(-2.25, 2.5, 1.5)
+    x = np.stack(np.meshgrid(grid, grid, np.arange(0.75, 6, 1.5)), -1).reshape(-1, 3)
+    n = len(x)
+    sim = scene(x, rng.uniform(0.55, 0.6, n), v=rng.normal(0, 1, (n, 3)), box=(6.0, 6.0, 6.0),
+                gravity=0.0, e=1.0, mu=0.0)
+    e0 = sum(sim.kinetic_energy()) + _elastic_energy(sim)
+    collisions, previous = 0, set()
+    for _ in range(1000):
+        sim.advance(20)
+        state = sim.state()
+        now = set(zip(state.contact_i.tolist(), state.contact_j.tolist()))
+        collisions += len(now - previous)
+        previous = now
+    e1 = sum(sim.kinetic_energy()) + _elastic_energy(sim)
+    assert collisions > 1000
+    assert abs(e1 - e0) < 1e-3 * e0
+
+
+def _moving_packing(settled, F=40.0):
+    sim = Simulation(settled.params, settled.state(), threads=1)
+    sim.F = F
+    return sim
+
+
+def _assert_same_state(a: GrainState, b: GrainState):
+    for name in ("x", "v", "w", "f", "torque", "contact_i", "contact_j", "contact_xi", "wall_xi"):
+        np.testing.assert_array_equal(getattr(a, name), getattr(b, name), err_msg=name)
+    assert a.t == b.t and a.step == b.step
+
+
+def test_same_input_gives_bit_identical_runs(settled):
+    """Determinism: same state, parameters and thread count give the same bits."""
+    a, b = _moving_packing(settled), _moving_packing(settled)
+    a.advance(3000)
+    b.advance(3000)
+    assert a.cost["rebuilds"] > 0
+    _assert_same_state(a.state(), b.state())
+
+
+def test_one_and_two_threads_agree_bit_for_bit(settled):
+    """The force on each grain is summed in one fixed order (body, walls, partners above, partners
+    below) whatever the threads, so the tolerance is zero rather than rounding."""
+    a = _moving_packing(settled)
+    b = Simulation(settled.params, settled.state(), threads=2)
+    b.F = a.F
+    a.advance(2000)
+    b.advance(2000)
+    _assert_same_state(a.state(), b.state())
+
+
+def test_saved_and_continued_equals_run_through(settled, tmp_path):
+    """A state written to netCDF, read back and continued is bit-identical to an uninterrupted
+    run: the file holds the springs and the last forces, and the neighbour order is canonical."""
+    through = _moving_packing(settled)
+    through.advance(3000)
+    first = _moving_packing(settled)
+    first.advance(1234)
+    path = io.write(first.state().to_dataset(), tmp_path / "state.nc")
+    second = Simulation(settled.params, GrainState.from_dataset(io.read(path)), threads=1)
+    second.F = first.F
+    second.advance(3000 - 1234)
+    _assert_same_state(through.state(), second.state())
+
+
+def test_state_dataset_round_trip_is_identical(settled, tmp_path):
+    ds = settled.state().to_dataset()
+    back = io.read(io.write(ds, tmp_path / "s.nc"))
+    import xarray as xr
+    xr.testing.assert_identical(ds, back)
