@@ -1,0 +1,61 @@
+"""Fig. 1(b), bottom: theoretical profiles P(x,0,0) / P_max and P(0,0,z) / P_max, Eqs. (Px) and (Pz)."""
+
+from __future__ import annotations
+
+import numpy as np
+import xarray as xr
+
+from grains import acoustics
+from grains.figures import style
+from grains.io import plain
+
+
+def profiles(transducer: acoustics.Transducer = acoustics.TRANSDUCER, fluid: acoustics.Fluid = acoustics.WATER,
+             x_max: float = 1.0e-3, z_max: float = 4.0e-3, n: int = 801, level_db: float = -3.0) -> xr.Dataset:
+    """Normalized profiles on |x| <= x_max and |z| <= z_max [m], with the edges of the spot at level_db."""
+    lam = transducer.wavelength(fluid)
+    x = np.linspace(-x_max, x_max, n)
+    z = np.linspace(-z_max, z_max, n)
+    a, l_f = transducer.a, transducer.l_f
+    half = acoustics.focal_width(a, l_f, lam, level_db) / 2.0
+    z_edges = acoustics.focal_extent_z(a, l_f, lam, level_db)
+    return xr.Dataset(
+        {
+            "Px": ("x", acoustics.pressure_x(x, 1.0, a, l_f, lam), plain("P(x, 0, 0) / P_max")),
+            "Pz": ("z", acoustics.pressure_z(z, 1.0, a, l_f, lam), plain("P(0, 0, z) / P_max")),
+            "x_edge": ("side", half * np.array([-1.0, 1.0]), plain(f"{level_db:g} dB edge of the focal spot in x", "m")),
+            "z_edge": ("side", list(z_edges), plain(f"{level_db:g} dB edge of the focal spot in z", "m")),
+        },
+        coords={"x": ("x", x, plain("x", "m")), "z": ("z", z, plain("z", "m")),
+                "level": ((), 10.0 ** (level_db / 20.0), plain(f"{level_db:g} dB level, P / P_max"))},
+    )
+
+
+def _draw_profile(ax, coord, P, edges):
+    ax.plot(coord.values * 1e3, P.values, color=style.UNJAMMED)
+    level = float(P.level)
+    lo, hi = (float(e) * 1e3 for e in edges)
+    ax.axhline(level, color="0.5", linestyle=":", linewidth=0.8)
+    for e in (lo, hi):
+        ax.axvline(e, color="0.5", linestyle="--", linewidth=0.6)
+    ax.text(0.5 * (lo + hi), 0.35, f"{hi - lo:.2f} mm", ha="center", va="center", fontsize=6)
+    ax.set_ylim(-0.3, 1.1)
+    ax.set_xlim(coord.values[0] * 1e3, coord.values[-1] * 1e3)
+    return style.label(ax, x=f"{coord.attrs['long_name']} [mm]", y=P.attrs["long_name"].replace(", 0, 0", "").replace("0, 0, ", ""))
+
+
+def draw_lateral(ax, ds):
+    """P(x,0,0) / P_max against x [mm]; dashed lines at the -3 dB edges, the width written between them."""
+    return _draw_profile(ax, ds.x, ds.Px, ds.x_edge.values)
+
+
+def draw_axial(ax, ds):
+    """P(0,0,z) / P_max against z [mm]; dashed lines at the -3 dB edges, the depth written between them."""
+    return _draw_profile(ax, ds.z, ds.Pz, ds.z_edge.values)
+
+
+def build(ds):
+    fig, (ax_x, ax_z) = style.figure(width="column", cols=2, aspect=0.85)
+    draw_lateral(ax_x, ds)
+    draw_axial(ax_z, ds)
+    return fig
