@@ -1,0 +1,1 @@
+"""Analyses of packings at rest (Sec. IV.A): stresses, maps, correlations, increments."""
