@@ -111,3 +111,13 @@ def test_state_dataset_round_trip_is_identical(settled, tmp_path):
     back = io.read(io.write(ds, tmp_path / "s.nc"))
     import xarray as xr
     xr.testing.assert_identical(ds, back)
+
+
+def test_a_loaded_state_reports_its_saved_forces_before_any_step(settled, tmp_path):
+    """Analyses of a saved rest state read contact and wall forces straight after loading."""
+    saved = settled.state()
+    loaded = Simulation(settled.params, GrainState.from_dataset(io.read(io.write(saved.to_dataset(),
+                                                                                 tmp_path / "s.nc"))))
+    _assert_same_state(saved, loaded.state())
+    np.testing.assert_array_equal(saved.contact_force, loaded.state().contact_force)
+    np.testing.assert_array_equal(saved.wall_force, loaded.state().wall_force)

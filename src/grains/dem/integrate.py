@@ -146,7 +146,7 @@ class Simulation:
         n = self.n
         self.status = np.zeros(n, np.int8)
         self.wxi = np.array(state.wall_xi, dtype=np.float64).reshape(N_WALLS * n, 3).copy()
-        self.wf = np.zeros((N_WALLS * n, 3))
+        self.wf = np.array(state.wall_force, dtype=np.float64).reshape(N_WALLS * n, 3).copy()
         self.wmask = np.full(n, (1 << N_WALLS) - 1, np.uint8)
         beta = restitution_log_factor(self.params.contact.e)
         self.eta_wall = 2.0 * beta * np.sqrt(self.m * self.params.contact.k_n)
@@ -159,9 +159,11 @@ class Simulation:
         ci, cj = ci[order], cj[order]
         self.start = np.searchsorted(ci, np.arange(n + 1)).astype(np.int64)
         self.partner = cj.copy()
-        self.xi = np.array(state.contact_xi, dtype=np.float64).reshape(-1, 3)[order].copy()
+        saved = np.hstack([np.reshape(state.contact_xi, (-1, 3)), np.reshape(state.contact_force, (-1, 3))])
+        self.xi = saved[order]
         self.touch = np.ones(len(ci), np.uint8)
         self._rebuild(count=False)
+        self.xi, self.pf = np.ascontiguousarray(self.xi[:, :3]), np.ascontiguousarray(self.xi[:, 3:])
 
     @property
     def n(self) -> int:
@@ -209,7 +211,7 @@ class Simulation:
         self.tstart, self.tpair = neighbours.transpose(start, partner)
         self.eta_pair = neighbours.pair_damping(start, partner, self.m, self.params.contact.k_n,
                                                 restitution_log_factor(self.params.contact.e))
-        self.pf = np.zeros((len(partner), 3))
+        self.pf = np.zeros((len(partner), 3))      # filled for touching pairs by the next force evaluation
         self.ptj = np.zeros((len(partner), 3))
         self.x_ref = self.x.copy()
         if count:

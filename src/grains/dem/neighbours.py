@@ -106,14 +106,15 @@ def build_pairs(x, r, lower, upper, skin):
 
 
 @njit(parallel=True, **JIT)
-def carry_history(old_start, old_partner, old_xi, old_touch, start, partner):
-    """Copy each pair's tangential spring and contact flag from the old list to the new one.
+def carry_history(old_start, old_partner, old_values, old_touch, start, partner):
+    """Copy each pair's per-pair values (its tangential spring, and at a restart its last force)
+    and contact flag from the old list to the new one.
 
     Both lists are sorted per grain, so a merge walk finds each pair (i, j) in O(list length).
-    Pairs new to the list start with no spring (they were not in contact).
+    Pairs new to the list start at zero (they were not in contact).
     """
     n = start.shape[0] - 1
-    xi = np.zeros((partner.shape[0], 3))
+    values = np.zeros((partner.shape[0], old_values.shape[1]))
     touch = np.zeros(partner.shape[0], np.uint8)
     for i in prange(n):
         q = old_start[i]
@@ -123,11 +124,10 @@ def carry_history(old_start, old_partner, old_xi, old_touch, start, partner):
             while q < q_end and old_partner[q] < j:
                 q += 1
             if q < q_end and old_partner[q] == j:
-                xi[p, 0] = old_xi[q, 0]
-                xi[p, 1] = old_xi[q, 1]
-                xi[p, 2] = old_xi[q, 2]
+                for a in range(old_values.shape[1]):
+                    values[p, a] = old_values[q, a]
                 touch[p] = old_touch[q]
-    return xi, touch
+    return values, touch
 
 
 @njit(**JIT)

@@ -96,7 +96,8 @@ def check_rain_fits(params: DEMParams, rain: RainParams, diameters: np.ndarray) 
 
 
 def rainfall(params: DEMParams, rain: RainParams, rest: RestCriterion, seed: int, threads: int = 1):
-    """Rain params.grains.n grains into the box and let them settle; returns the Simulation at rest.
+    """Rain params.grains.n grains into the box and let them settle; returns the Simulation at rest,
+    with ``phase_cost`` holding the costs of pouring and of settling.
 
     Random numbers come from np.random.default_rng(seed) only, drawn in Python (never in a
     parallel loop): the same seed, parameters and thread count give the same packing.
@@ -145,7 +146,9 @@ def rainfall(params: DEMParams, rain: RainParams, rest: RestCriterion, seed: int
                 if sim.t - t0 > wait_limit:
                     raise SimulationError(f"rainfall: the insertion layer z > {layer_bottom:g} did not clear "
                                           f"within rest.max_time = {wait_limit:g}")
+    poured = dict(sim.cost)
     took = settle(sim, rest, what="rainfall packing")
+    sim.phase_cost = {"pour": poured, "settle": {k: sim.cost[k] - poured[k] for k in poured}}
     LOG.info("rainfall: at rest at t = %.2f after settling for %.2f", sim.t, took)
     return sim
 

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import logging
-import math
 
 import numpy as np
 
@@ -31,6 +30,7 @@ def settle(sim, rest: RestCriterion, what: str = "packing", min_time: float = 0.
     chunk = max(1, int(round(rest.check_every / dt)))
     t0 = sim.t
     held = 0
+    next_log = t0 + 10.0
     while True:
         sim.advance(chunk)
         elapsed = sim.t - t0
@@ -45,6 +45,7 @@ def settle(sim, rest: RestCriterion, what: str = "packing", min_time: float = 0.
                 f"largest speed {speed:.3g} (grain {g} at {np.round(sim.x[g], 3).tolist()}) against "
                 f"rest.max_speed = {rest.max_speed:g}, kinetic energy per grain {ke:.3g} against "
                 f"rest.ke_per_grain = {rest.ke_per_grain:g}")
-        if math.isclose(elapsed % 10.0, 0.0, abs_tol=0.5 * rest.check_every):
+        if sim.t >= next_log:
+            next_log += 10.0
             speed, ke = translational_motion(sim)
             LOG.info("%s settling: t = %.1f, max speed %.3g, KE/grain %.3g", what, sim.t, speed, ke)
