@@ -4,7 +4,6 @@ import numpy as np
 
 from grains.analysis.stress import grain_moment, grain_stress, wall_contacts
 
-from ..dem.conftest import settled  # noqa: F401  (session fixture)
 
 
 def test_sum_of_grain_moments_equals_wall_and_net_force_moments(settled):

@@ -169,11 +169,15 @@ class RestCriterion:
     check_every [sqrt(d/g)], for hold consecutive checks; a run that is not at rest after
     max_time [sqrt(d/g)] stops with an error.
 
-    Spins are left out on purpose: with no rolling or twisting resistance, a grain resting on a
-    single contact can spin about the contact normal with nothing to damp it.
+    Two kinds of rattler never stop in this contact model (no rolling or twisting resistance):
+    a grain on a single contact spinning about its normal (so spins are left out), and a grain
+    alone on a wall rolling without slipping (in the 7,500-grain packing, one grain rolled on the
+    floor at 1.25e-3 sqrt(g d) for 60 sqrt(d/g) while the kinetic energy per grain was 1.6e-10).
+    The default max_speed, 5e-3, lets such a grain move 0.05 d during a 10 sqrt(d/g) rest, far
+    below the displacement d of the unjamming rule.
     """
 
-    max_speed: float = 1.0e-3
+    max_speed: float = 5.0e-3
     ke_per_grain: float = 1.0e-8
     check_every: float = 0.25
     hold: int = 2

@@ -1,3 +1,5 @@
+"""Fixtures shared by all test folders."""
+
 import pytest
 
 from grains.dem.packing import RainParams, rainfall
@@ -10,5 +12,6 @@ STRICT_REST = RestCriterion(max_speed=1.0e-5, ke_per_grain=1.0e-12, check_every=
 
 @pytest.fixture(scope="session")
 def settled():
-    """A small packing rained and settled to a strict rest (max speed 1e-5 sqrt(g d))."""
+    """A small packing rained and settled to a strict rest (max speed 1e-5 sqrt(g d)), built once
+    per test session."""
     return rainfall(SMALL, RAIN, STRICT_REST, seed=7, threads=1)

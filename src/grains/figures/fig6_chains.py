@@ -1,0 +1,50 @@
+"""Fig. 6 (fig:chains): (a) force chains across the focal plane x = 0 of a packing at rest; (b) mean
+pressure map <Pi>, over x and rest states, with streamlines of the most compressive principal direction."""
+
+from __future__ import annotations
+
+import numpy as np
+from matplotlib.collections import LineCollection, PatchCollection
+from matplotlib.patches import Circle
+
+from grains.figures import style
+
+MAX_WIDTH = 2.5  # line width of the largest normal force [pt]
+PHI_MIN = 0.3  # streamlines only inside the packing (mean packing fraction above this)
+
+
+def draw_chains(ax, chains):
+    """Grain sections as circles, contacts as centre-to-centre segments of width proportional to f_n."""
+    circles = [Circle((y, z), r) for y, z, r in zip(chains.y_g.values, chains.z_g.values, chains.r_g.values)]
+    ax.add_collection(PatchCollection(circles, facecolor="0.92", edgecolor="0.6", linewidth=0.3))
+    segments = np.stack([np.stack([chains.y_i, chains.z_i], -1), np.stack([chains.y_j, chains.z_j], -1)], 1)
+    f_n = chains.f_n.values
+    widths = MAX_WIDTH * f_n / f_n.max() if f_n.size else []
+    ax.add_collection(LineCollection(segments, linewidths=widths, colors=style.UNJAMMED, capstyle="round"))
+    ax.set_aspect("equal")
+    ax.autoscale_view()
+    ax.set_title(f"plane x = {float(chains.x0):g}", loc="right")
+    return style.label(ax, x="y [d]", y="z [d]")
+
+
+def draw_pressure(ax, mean):
+    """<Pi>(y, z) in linear colour levels and streamlines of the oriented most compressive axis."""
+    mesh = ax.pcolormesh(mean.y, mean.z, mean.Pi, cmap="viridis", shading="nearest", rasterized=True)
+    ax.figure.colorbar(mesh, ax=ax, label="$\\langle\\Pi\\rangle$ [m g d-2]", shrink=0.8)
+    norm = np.hypot(mean.u_y, mean.u_z).values
+    norm[(norm == 0) | (mean.phi.values < PHI_MIN)] = np.nan
+    ax.streamplot(mean.y.values, mean.z.values, mean.u_y.values / norm, mean.u_z.values / norm, color="k",
+                  linewidth=0.5, density=1.2, arrowstyle="-", broken_streamlines=False)
+    ax.set_aspect("equal")
+    ax.set_title(f"$P_{{DEM}}$ = {float(mean.P_DEM):g}, {int(mean.n_rest)} states", loc="right")
+    return style.label(ax, x="y [d]", y="z [d]")
+
+
+def build(chains, mean):
+    fig, (ax_a, ax_b) = style.figure(width="column", cols=2, aspect=2.4)
+    draw_chains(ax_a, chains)
+    draw_pressure(ax_b, mean)
+    ax_a.set_xlim(ax_b.get_xlim())                                 # the same (y, z) window
+    ax_a.set_ylim(ax_b.get_ylim())
+    style.panel_letters(fig, "ab", axes=[ax_a, ax_b])
+    return fig

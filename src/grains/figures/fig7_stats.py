@@ -1,0 +1,61 @@
+"""Fig. 7 (fig:stats): (a) PDF of Pi after unjamming and jammed pulses; (b) C(n_p) coloured by the outcome
+of the pulse between the two maps; (c) PDFs of the increments dPi at a jammed, an intermittent (split)
+and a fluidized amplitude, log-y."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from grains.figures import style
+
+LINES = {"unjammed": {"color": style.UNJAMMED, "linestyle": "-"},
+         "jammed": {"color": style.JAMMED, "linestyle": ":"}}
+
+
+def _positive(p):
+    p = np.asarray(p, float).copy()
+    p[~(p > 0)] = np.nan  # empty bins off a log axis
+    return p
+
+
+def draw_pressure_pdf(ax, stats):
+    """PDF of Pi(r, n_p) over the map cells, split by the pulse that led to the rest state."""
+    for outcome, line in LINES.items():
+        n = int(stats.n_rest.sel(outcome=outcome))
+        ax.plot(stats.Pi_bin, stats.Pi_pdf.sel(outcome=outcome), label=f"{outcome} ({n})", **line)
+    ax.legend(frameon=False, title=f"$P_{{DEM}}$ = {float(stats.P_DEM):g}", title_fontsize=7)
+    return style.label(ax, x="$\\Pi$ [m g d-2]", y="PDF")
+
+
+def draw_correlation(ax, stats):
+    """C(n_p) against n_p; red: pulse n_p + 1 unjammed, blue: it did not; means in the legend."""
+    for flag, outcome in ((1, "unjammed"), (0, "jammed")):
+        on = stats.unjammed_between.values == flag
+        c_mean, c_sd = float(stats.C_mean.sel(outcome=outcome)), float(stats.C_sd.sel(outcome=outcome))
+        ax.plot(stats.pair.values[on], stats.C.values[on], "o", markersize=2.5, color=LINES[outcome]["color"],
+                label=f"<C> = {c_mean:.3f} $\\pm$ {c_sd:.2g}")
+    ax.legend(frameon=False)
+    return style.label(ax, x="$n_p$", y="$\\mathcal{C}(n_p)$")
+
+
+def draw_increment_pdfs(ax, jammed, intermittent, fluidized):
+    """PDFs of dPi: all pairs of the jammed (black) and fluidized (gray) amplitudes, pairs of the
+    intermittent amplitude split by outcome (red, blue)."""
+    for stats, color in ((jammed, "k"), (fluidized, "0.6")):
+        ax.plot(stats.dPi_bin, _positive(stats.dPi_pdf.sel(outcome="all")), color=color,
+                label=f"$P_{{DEM}}$ = {float(stats.P_DEM):g}")
+    for outcome, line in LINES.items():
+        ax.plot(intermittent.dPi_bin, _positive(intermittent.dPi_pdf.sel(outcome=outcome)),
+                label=f"$P_{{DEM}}$ = {float(intermittent.P_DEM):g}, {outcome}", **line)
+    ax.set_yscale("log")
+    ax.legend(frameon=False, fontsize=6)
+    return style.label(ax, x="$\\delta\\Pi$ [m g d-2]", y="PDF")
+
+
+def build(jammed, intermittent, fluidized):
+    fig, (ax_a, ax_b, ax_c) = style.figure(width="page", cols=3, aspect=0.85)
+    draw_pressure_pdf(ax_a, intermittent)
+    draw_correlation(ax_b, intermittent)
+    draw_increment_pdfs(ax_c, jammed, intermittent, fluidized)
+    style.panel_letters(fig, "abc", axes=[ax_a, ax_b, ax_c])
+    return fig
