@@ -23,7 +23,7 @@ def test_sum_of_grain_moments_equals_wall_and_net_force_moments(settled):
 
 def test_grain_stress_is_compressive_and_symmetric_at_rest(settled):
     """Pressure Pi = tr(sigma) > 0 for every loaded grain under gravity; the antisymmetric part
-    (the grain's torque imbalance) below 1e-3 of the tensor norm at rest (max speed 1e-5)."""
+    (the grain's torque imbalance) below 1e-3 of the tensor norm at rest (net forces < 1e-4 m g)."""
     state = settled.state()
     sigma = grain_stress(state, settled.params.box.lower, settled.params.box.upper)
     Pi = np.trace(sigma, axis1=1, axis2=2)

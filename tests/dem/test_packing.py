@@ -11,7 +11,7 @@ from grains.errors import ConfigError
 
 def test_wall_forces_carry_the_weight_at_rest(settled):
     """Sum over the six walls of the vertical force on the grains = total weight, within 1e-4
-    (the residual is the inertia of grains still moving at <= 1e-5 sqrt(g d))."""
+    (the residual is sum_i f_i, below n x 1e-4 m g by the fixture's rest criterion)."""
     weight = settled.m.sum()
     assert settled.wall_forces()[:, 2].sum() == pytest.approx(weight, rel=1e-4)
 

@@ -4,10 +4,10 @@ import math
 
 from numba import njit
 
-JIT = dict(cache=True, error_model="numpy", inline="always")
+from grains.dem._jit import INLINE
 
 
-@njit(**JIT)
+@njit(**INLINE)
 def focused_force(x, y, z, F, sx, sy, sz):
     """f_z = F exp(-x^2/2s_x^2 - y^2/2s_y^2 - z^2/2s_z^2), the vertical force standing in for the
     acoustic radiation force  [m g].
@@ -17,7 +17,7 @@ def focused_force(x, y, z, F, sx, sy, sz):
     return F * math.exp(-0.5 * ((x / sx) ** 2 + (y / sy) ** 2 + (z / sz) ** 2))
 
 
-@njit(**JIT)
+@njit(**INLINE)
 def weight(m, g):
     """Vertical component of gravity on a grain of mass m [m]: -m g  [m g]."""
     return -m * g

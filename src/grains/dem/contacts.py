@@ -15,10 +15,10 @@ import math
 
 from numba import njit
 
-JIT = dict(cache=True, error_model="numpy", inline="always")
+from grains.dem._jit import INLINE
 
 
-@njit(**JIT)
+@njit(**INLINE)
 def normal_damping(k_n, m_eff, beta):
     """Dashpot coefficient giving restitution e to a contact of effective mass m_eff.
 
@@ -28,7 +28,7 @@ def normal_damping(k_n, m_eff, beta):
     return 2.0 * beta * math.sqrt(m_eff * k_n)
 
 
-@njit(**JIT)
+@njit(**INLINE)
 def normal_force(delta, v_n, k_n, eta_n):
     """Linear damped spring: F_n = k_n delta - eta_n v_n  [m g], along n.
 
@@ -38,7 +38,7 @@ def normal_force(delta, v_n, k_n, eta_n):
     return k_n * delta - eta_n * v_n
 
 
-@njit(**JIT)
+@njit(**INLINE)
 def tangential_force(xi, p, n0, n1, n2, t0, t1, t2, twist, dt, k_t, eta_t, mu, f_n):
     """Cundall spring with history; updates the spring xi[p, :] in place, returns F_t on i [m g].
 
@@ -96,7 +96,7 @@ def tangential_force(xi, p, n0, n1, n2, t0, t1, t2, twist, dt, k_t, eta_t, mu, f
     return f0, f1, f2
 
 
-@njit(**JIT)
+@njit(**INLINE)
 def contact_force(xi, p, n0, n1, n2, delta, l_i, l_j, dv0, dv1, dv2, wi0, wi1, wi2, wj0, wj1, wj2,
                   dt, k_n, eta_n, k_t, eta_t, mu):
     """Total force on i (normal + tangential) and the moment arm product c = n x F_t.

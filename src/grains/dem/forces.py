@@ -11,11 +11,11 @@ import math
 
 from numba import njit, prange
 
+from grains.dem._jit import KERNEL
 from grains.dem.body_forces import focused_force, weight
 from grains.dem.contacts import contact_force
 from grains.dem.walls import N_WALLS, wall_gap
 
-JIT = dict(cache=True, error_model="numpy")
 
 # Per-grain status codes written by the kernels (0: fine).
 NOT_FINITE = 1
@@ -24,7 +24,7 @@ OVERLAP = 3
 COINCIDENT = 4
 
 
-@njit(parallel=True, **JIT)
+@njit(parallel=True, **KERNEL)
 def compute_forces(x, v, w, r, m, f, tq, status,
                    start, partner, xi, touch, eta_pair, pf, ptj,
                    wxi, wf, wmask, eta_wall,

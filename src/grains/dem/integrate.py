@@ -20,6 +20,7 @@ import numba
 import numpy as np
 from numba import njit, prange
 
+from grains.dem._jit import KERNEL
 from grains.dem import forces as _forces
 from grains.dem import neighbours
 from grains.dem.params import DEMParams, restitution_log_factor
@@ -27,7 +28,6 @@ from grains.dem.state import GrainState
 from grains.dem.walls import N_WALLS, NAMES as WALL_NAMES
 from grains.errors import ConfigError, SimulationError
 
-JIT = dict(cache=True, error_model="numpy")
 LOG = logging.getLogger("grains")
 
 DONE = 0
@@ -36,7 +36,7 @@ FAILED = 2          # a guard tripped in the force stage of the last completed s
 FAILED_DRIFT = 3    # a guard tripped in the drift of the step after the last completed one
 
 
-@njit(parallel=True, **JIT)
+@njit(parallel=True, **KERNEL)
 def drift(x, v, w, f, tq, inv_m, inv_I, x_ref, status, lower, upper, dt):
     """First half kick and drift; returns the largest squared displacement since the list was
     built [d^2] and the number of grains flagged (not finite, or centre outside the box)."""
@@ -65,7 +65,7 @@ def drift(x, v, w, f, tq, inv_m, inv_I, x_ref, status, lower, upper, dt):
     return max_disp2, bad
 
 
-@njit(parallel=True, **JIT)
+@njit(parallel=True, **KERNEL)
 def gather_and_kick(v, w, f, tq, inv_m, inv_I, status, tstart, tpair, touch, pf, ptj, dt):
     """Add to each grain the pairs it is the second member of, then the second half kick; returns
     the number of grains flagged by the force kernel."""
@@ -87,7 +87,7 @@ def gather_and_kick(v, w, f, tq, inv_m, inv_I, status, tstart, tpair, touch, pf,
     return bad
 
 
-@njit(**JIT)
+@njit(**KERNEL)
 def run_steps(n_steps, resume, x, v, w, r, m, inv_m, inv_I, f, tq, x_ref, status,
               start, partner, xi, touch, eta_pair, pf, ptj, tstart, tpair,
               wxi, wf, wmask, eta_wall, lower, upper, dt, half_skin2,

@@ -12,10 +12,10 @@ that never stopped.
 import numpy as np
 from numba import njit, prange
 
-JIT = dict(cache=True, error_model="numpy")
+from grains.dem._jit import EXACT
 
 
-@njit(**JIT)
+@njit(**EXACT)
 def _cell_grid(x, lower, upper, cell_min):
     """Cells of width >= cell_min [d] covering the box; returns (dims, width, cell index per grain)."""
     n = x.shape[0]
@@ -36,7 +36,7 @@ def _cell_grid(x, lower, upper, cell_min):
     return dims, width, cell
 
 
-@njit(**JIT)
+@njit(**EXACT)
 def _sort_into_cells(cell, n_cells):
     """Counting sort of grains by cell: grains of cell c are order[cell_start[c]:cell_start[c+1]],
     in increasing index."""
@@ -54,7 +54,7 @@ def _sort_into_cells(cell, n_cells):
     return cell_start, order
 
 
-@njit(**JIT)
+@njit(**EXACT)
 def _scan_neighbours(i, x, r, skin, dims, cell, cell_start, order, out, write):
     """Count (and, if write, store into out from 0) the grains j > i within skin of i's surface."""
     c = cell[i]
@@ -81,7 +81,7 @@ def _scan_neighbours(i, x, r, skin, dims, cell, cell_start, order, out, write):
     return count
 
 
-@njit(parallel=True, **JIT)
+@njit(parallel=True, **EXACT)
 def build_pairs(x, r, lower, upper, skin):
     """Half Verlet list of all pairs closer than skin [d] between surfaces: (start (n+1), partner).
 
@@ -105,7 +105,7 @@ def build_pairs(x, r, lower, upper, skin):
     return start, partner
 
 
-@njit(parallel=True, **JIT)
+@njit(parallel=True, **EXACT)
 def carry_history(old_start, old_partner, old_values, old_touch, start, partner):
     """Copy each pair's per-pair values (its tangential spring, and at a restart its last force)
     and contact flag from the old list to the new one.
@@ -130,7 +130,7 @@ def carry_history(old_start, old_partner, old_values, old_touch, start, partner)
     return values, touch
 
 
-@njit(**JIT)
+@njit(**EXACT)
 def transpose(start, partner):
     """For each grain g, the pairs in which g is the second member: (tstart (n+1), tpair), with the
     pairs of each grain in increasing order of the first member."""
@@ -150,7 +150,7 @@ def transpose(start, partner):
     return tstart, tpair
 
 
-@njit(parallel=True, **JIT)
+@njit(parallel=True, **EXACT)
 def pair_damping(start, partner, m, k_n, beta):
     """eta_n of each listed pair from its effective mass m_i m_j / (m_i + m_j)  [m sqrt(g/d)]."""
     n = start.shape[0] - 1

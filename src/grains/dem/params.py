@@ -175,6 +175,10 @@ class RestCriterion:
     floor at 1.25e-3 sqrt(g d) for 60 sqrt(d/g) while the kinetic energy per grain was 1.6e-10).
     The default max_speed, 5e-3, lets such a grain move 0.05 d during a 10 sqrt(d/g) rest, far
     below the displacement d of the unjamming rule.
+
+    max_force [m g], if set, also requires every grain's net force to be below it: static
+    equilibrium itself, which a rolling rattler satisfies. Since the wall forces balance the
+    weight up to sum_i f_i, it bounds that residual by n max_force.
     """
 
     max_speed: float = 5.0e-3
@@ -182,12 +186,16 @@ class RestCriterion:
     check_every: float = 0.25
     hold: int = 2
     max_time: float = 200.0
+    max_force: float | None = None
 
     def __post_init__(self):
         for name in ("max_speed", "ke_per_grain", "check_every", "max_time"):
             value = getattr(self, name)
             _require(_number(f"rest.{name}", value) > 0, f"rest.{name}", value, "> 0")
         _require(isinstance(self.hold, int) and self.hold >= 1, "rest.hold", self.hold, "an integer >= 1")
+        if self.max_force is not None:
+            _require(_number("rest.max_force", self.max_force) > 0, "rest.max_force", self.max_force,
+                     "> 0 (or null)")
 
 
 @dataclass(frozen=True)

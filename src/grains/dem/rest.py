@@ -18,9 +18,15 @@ def translational_motion(sim) -> tuple[float, float]:
     return float(np.sqrt(speed2.max())), float(0.5 * np.sum(sim.m * speed2) / sim.n)
 
 
+def largest_net_force(sim) -> float:
+    """Largest net force on a grain at the last force evaluation [m g]."""
+    return float(np.sqrt(np.einsum("ij,ij->i", sim.f, sim.f).max()))
+
+
 def is_still(sim, rest: RestCriterion) -> bool:
     speed, ke = translational_motion(sim)
-    return speed < rest.max_speed and ke < rest.ke_per_grain
+    balanced = rest.max_force is None or largest_net_force(sim) < rest.max_force
+    return speed < rest.max_speed and ke < rest.ke_per_grain and balanced
 
 
 def settle(sim, rest: RestCriterion, what: str = "packing", min_time: float = 0.0) -> float:
@@ -44,7 +50,8 @@ def settle(sim, rest: RestCriterion, what: str = "packing", min_time: float = 0.
                 f"{what} not at rest after {elapsed:.4g} sqrt(d/g) (rest.max_time = {rest.max_time:g}): "
                 f"largest speed {speed:.3g} (grain {g} at {np.round(sim.x[g], 3).tolist()}) against "
                 f"rest.max_speed = {rest.max_speed:g}, kinetic energy per grain {ke:.3g} against "
-                f"rest.ke_per_grain = {rest.ke_per_grain:g}")
+                f"rest.ke_per_grain = {rest.ke_per_grain:g}, largest net force {largest_net_force(sim):.3g} "
+                f"against rest.max_force = {rest.max_force}")
         if sim.t >= next_log:
             next_log += 10.0
             speed, ke = translational_motion(sim)

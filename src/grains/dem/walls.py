@@ -9,12 +9,13 @@ with m_eff = m_i, lever l_i = distance from the centre to the plane, and l_j = 0
 import numpy as np
 from numba import njit
 
+from grains.dem._jit import INLINE
+
 N_WALLS = 6
 NAMES = ("x_low", "x_high", "y_low", "y_high", "bottom", "top")
-JIT = dict(cache=True, error_model="numpy", inline="always")
 
 
-@njit(**JIT)
+@njit(**INLINE)
 def wall_gap(coord, lower, upper, side):
     """Distance from a centre at coordinate coord [d] to wall side (0 lower, 1 upper) along its axis,
     and the sign of the wall's inward normal along that axis."""
