@@ -36,7 +36,7 @@ def machine() -> str:
     except (OSError, StopIteration):
         pass
     return (f"{cpu}, {os.cpu_count()} cores, Python {platform.python_version()}, numba {numba.__version__}, "
-            f"numpy {np.__version__}, threading layer {numba.threading_layer()}")
+            f"numpy {np.__version__}")
 
 
 def rate(cost: dict) -> float:
@@ -88,6 +88,8 @@ def main() -> None:
         label = "static, force off" if F == 0 else f"from rest, force on (F = {F:g})"
         print(f"{label:32s} 1 thread {results[1]:.3g}, 2 threads {results[2]:.3g} grain-steps/s "
               f"(x{results[2] / results[1]:.2f}); median of {args.repeats} x {args.steps} steps")
+    print(f"numba threading layer: {numba.threading_layer()}; load average at the end: "
+          f"{', '.join(f'{v:.2f}' for v in os.getloadavg())} (other processes share the cores)")
 
 
 if __name__ == "__main__":

@@ -51,6 +51,19 @@ def draw_diameters(grains: GrainParams, rng: np.random.Generator) -> np.ndarray:
 
 
 @njit(cache=True)
+def _overlaps(point, radius, xs, rs, count):
+    """Whether a sphere of radius [d] at point overlaps any of the first count spheres (xs, rs)."""
+    for q in range(count):
+        d2 = 0.0
+        for a in range(3):
+            d = point[a] - xs[q, a]
+            d2 += d * d
+        if d2 < (radius + rs[q]) ** 2:
+            return True
+    return False
+
+
+@njit(cache=True)
 def _place_without_overlap(candidates, radii, old_x, old_r):
     """Random sequential addition: accept candidates (in order) that overlap neither the accepted
     ones nor the old grains; radii[k] is tried at the next candidate until one fits. Returns the
@@ -60,26 +73,10 @@ def _place_without_overlap(candidates, radii, old_x, old_r):
     for c in range(candidates.shape[0]):
         if k == radii.shape[0]:
             break
-        ok = True
-        for q in range(old_x.shape[0]):
-            d2 = 0.0
-            for a in range(3):
-                d = candidates[c, a] - old_x[q, a]
-                d2 += d * d
-            if d2 < (radii[k] + old_r[q]) ** 2:
-                ok = False
-                break
-        if ok:
-            for q in range(k):
-                d2 = 0.0
-                for a in range(3):
-                    d = candidates[c, a] - out[q, a]
-                    d2 += d * d
-                if d2 < (radii[k] + radii[q]) ** 2:
-                    ok = False
-                    break
-        if ok:
-            out[k] = candidates[c]
+        point = candidates[c]
+        if not _overlaps(point, radii[k], old_x, old_r, old_x.shape[0]) and \
+                not _overlaps(point, radii[k], out, radii, k):
+            out[k] = point
             k += 1
     return out[:k]
 
