@@ -8,8 +8,25 @@ min_version("9.0")
 configfile: "config/config.yaml"
 
 
+report: "workflow/report/workflow.rst"
+
+
+wildcard_constraints:
+    seed=r"\d+",
+    case=r"[A-Za-z0-9_-]+",
+
+
 include: "workflow/rules/common.smk"
 include: "workflow/rules/packing.smk"
+include: "workflow/rules/pulses.smk"
+include: "workflow/rules/statistics.smk"
+include: "workflow/rules/model.smk"
+include: "workflow/rules/figures.smk"
+include: "workflow/rules/view.smk"
+
+
+onstart:
+    warmup_kernels()
 
 
 rule all:

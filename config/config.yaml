@@ -1,13 +1,41 @@
-# Default configuration: what `snakemake --cores 2` runs. Reduced units of the paper (Sec. II.D):
-# lengths in d, masses in m, time in sqrt(d/g), forces in m g. Every key is checked against
-# src/grains/config.schema.yaml; floats carry a dot (1.0e+4) so YAML reads them as numbers.
+# Default configuration: what `snakemake --cores 2` runs; the whole DAG (23 jobs) took 407 s on this
+# 2-core machine. A reduced scene of the paper (Sec. II.D), chosen from measurements (README: "Scale"):
+# 1,000 grains in a 6 x 12 x 24 box (a pile about 13 d high instead of ~33 d), the paper's contact law,
+# time step and focal spot, T_on = 2 instead of ~10. The regimes sit at lower amplitudes than the
+# paper's 4.4 / 9.5 / 11: measured on this scene (20 pulses each), phi = 0 up to P_DEM = 5.5, 0.45 at
+# 6.0 (intermittent), 1 from 6.5 on.
+# Reduced units: lengths in d, masses in m, time in sqrt(d/g), forces in m g. Every key is checked
+# against src/grains/config.schema.yaml; floats carry a dot (1.0e+4) so YAML reads them as numbers.
 dem:
   contact: {k_n: 1.0e+4, e: 0.86, mu: 0.1, damping_t: 0.5}
-  grains: {n: 7500, d_sd: 0.11, d_min: 0.8, d_max: 1.2}
-  box: {L_x: 10.0, L_y: 20.0, L_z: 50.0}
+  grains: {n: 1000, d_sd: 0.11, d_min: 0.8, d_max: 1.2}
+  box: {L_x: 6.0, L_y: 12.0, L_z: 24.0}
   focus: {sigma_x: 1.0, sigma_y: 1.0, sigma_z: 2.5}
   numerics: {dt: 5.0e-4, skin: 0.2, max_dt_fraction: 0.05, max_overlap: 0.25, gravity: 1.0}
 packing:
   seeds: [1]
-  rain: {layer: 10.0, fraction: 0.2}
-  rest: {max_speed: 1.0e-3, ke_per_grain: 1.0e-8, check_every: 0.25, hold: 2, max_time: 200.0}
+  rain: {layer: 8.0, fraction: 0.2}
+  # translational rest only; 1e-2 (not 1e-3): a caged rattler can keep moving at ~2e-3 for tens of tau
+  rest: {max_speed: 1.0e-2, ke_per_grain: 1.0e-6, check_every: 0.25, hold: 2, max_time: 200.0}
+execution:
+  dem_threads: 1          # 1,000 grains: two 1-thread jobs side by side beat one 2-thread job
+pulses:
+  seed: 1
+  T_on: 2.0
+  frame: 0.02             # V_f frames: a grain moving > d/100 in 0.02 sqrt(d/g) (0.5 sqrt(g d)) counts
+  motion: 0.01
+  min_off: 1.0
+  rest: {max_speed: 5.0e-2, ke_per_grain: 1.0e-6, hold: 10, max_time: 60.0}   # still for 10 frames, 0.2 sqrt(d/g)
+  unjam: {distance: 1.0, count: 2}
+  plane: {cell: 1.0, half_width: 0.5}
+single:
+  cases: {weak: 3.0, near: 5.5, strong: 7.0}
+series:
+  n_pulses: 20
+  cases: {s45: 4.5, s50: 5.0, s55: 5.5, s60: 6.0, s65: 6.5, s70: 7.0}
+  intermittent: s60
+sweep:
+  n_per_step: 5
+  P_DEM: [4.0, 4.5, 5.0, 5.5, 6.0, 6.5, 7.0, 7.5]
+model: {seed: 1, n_pulses: 1000, n_realizations: 20, cycle_realizations: 100}
+acoustics: {P_min: 1.0e+4, P_max: 1.0e+7, n_P: 61}

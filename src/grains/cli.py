@@ -1,8 +1,20 @@
 """Command-line twin of the workflow stages: ``python -m grains STAGE ...``.
 
-Each stage reads a config file (validated like the workflow's) and writes one netCDF file, e.g.
+Each stage reads a config file (validated like the workflow's) and writes netCDF files, e.g.
 
     python -m grains packing --config config/config.yaml --seed 1 --threads 2 results/packing/seed1.nc
+    python -m grains single-pulse --config config/config.yaml --case weak PACKING.nc OUT.nc
+    python -m grains pulse-series --config config/config.yaml --case intermittent PACKING.nc SUMMARY REST LAST
+    python -m grains sweep --config config/config.yaml PACKING.nc SUMMARY REST LAST
+    python -m grains phi SUMMARY... OUT.nc            (case names from the folder of each summary)
+    python -m grains model --config config/config.yaml PHI SEQUENCE CYCLE
+    python -m grains acoustics --config config/config.yaml PROFILES FORCES
+    python -m grains force-field --config config/config.yaml OUT.nc
+    python -m grains export STATE.nc OUT.xyz|OUT.vtk [--pulse N]
+    python -m grains warmup
+
+Series and sweeps resume from ``--checkpoint DIR`` when given (a killed run continues from its last
+completed pulse).
 """
 
 from __future__ import annotations
@@ -10,24 +22,96 @@ from __future__ import annotations
 import argparse
 import logging
 import sys
+from pathlib import Path
 
 from grains import config as config_mod
 from grains import io, stages
 
 
-def main(argv: list[str] | None = None) -> int:
+def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="grains", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = parser.add_subparsers(dest="stage", required=True)
-    p = sub.add_parser("packing", help="rain and settle one packing")
-    p.add_argument("output")
-    p.add_argument("--config", required=True)
-    p.add_argument("--seed", type=int, required=True)
+
+    def stage(name, help, outputs, config=True, packing=False, threads=False, case=False, checkpoint=False):
+        p = sub.add_parser(name, help=help)
+        if packing:
+            p.add_argument("packing")
+        for out in outputs:
+            p.add_argument(out, nargs="+" if out == "summaries" else None)
+        if config:
+            p.add_argument("--config", required=True)
+        if threads:
+            p.add_argument("--threads", type=int, default=1)
+        if case:
+            p.add_argument("--case", required=True)
+        if checkpoint:
+            p.add_argument("--checkpoint", default=None, help="folder of the resumable checkpoint")
+        return p
+
+    stage("packing", "rain and settle one packing", ["output"], threads=True).add_argument(
+        "--seed", type=int, required=True)
+    stage("single-pulse", "one time-resolved pulse", ["output"], packing=True, threads=True, case=True)
+    stage("pulse-series", "N pulses at constant amplitude", ["summary", "rest", "last"], packing=True,
+          threads=True, case=True, checkpoint=True)
+    stage("sweep", "amplitudes up then down", ["summary", "rest", "last"], packing=True, threads=True,
+          checkpoint=True)
+    stage("phi", "phi against P_DEM from series summaries", ["summaries"], config=False)
+    stage("model", "two-state model curves", ["phi", "sequence", "cycle"])
+    stage("acoustics", "pressure profiles and force estimates", ["profiles", "forces"])
+    stage("force-field", "the focused force on two planes, in dB", ["output"])
+    p = stage("export", "a saved state to extended XYZ or legacy VTK", ["state", "output"], config=False)
+    p.add_argument("--pulse", type=int, default=None, help="rest state n_p of a series *_rest.nc file")
+    p = stage("warmup", "compile every numba kernel once (before parallel jobs)", [], config=False)
     p.add_argument("--threads", type=int, default=1)
-    args = parser.parse_args(argv)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = _parser().parse_args(argv)
     logging.basicConfig(level=logging.INFO, stream=sys.stderr, format="%(asctime)s %(message)s")
-    cfg = config_mod.load(args.config)
+    cfg = config_mod.load(args.config) if getattr(args, "config", None) else None
     if args.stage == "packing":
-        ds = stages.packing(cfg["dem"], cfg["packing"], seed=args.seed, threads=args.threads)
-        io.write(ds, args.output)
+        io.write(stages.packing(cfg["dem"], cfg["packing"], seed=args.seed, threads=args.threads), args.output)
+    elif args.stage in ("single-pulse", "pulse-series", "sweep"):
+        from grains.dem import protocols
+
+        packing = io.read(args.packing)
+        if args.stage == "single-pulse":
+            ds = protocols.single_pulse_stage(packing, cfg["dem"], cfg["pulses"], cfg["single"]["cases"][args.case],
+                                              threads=args.threads)
+            io.write(ds, args.output)
+            return 0
+        if args.stage == "pulse-series":
+            case = {"P_DEM": cfg["series"]["cases"][args.case], "n_pulses": cfg["series"]["n_pulses"]}
+            out = protocols.series_stage(packing, cfg["dem"], cfg["pulses"], case, threads=args.threads,
+                                         checkpoint=args.checkpoint)
+        else:
+            out = protocols.sweep_stage(packing, cfg["dem"], cfg["pulses"], cfg["sweep"], threads=args.threads,
+                                        checkpoint=args.checkpoint)
+        for ds, path in zip(out, (args.summary, args.rest, args.last)):
+            io.write(ds, path)
+    elif args.stage == "phi":
+        from grains.analysis import fluidized
+
+        *inputs, output = args.summaries
+        ds = fluidized.fraction_against_amplitude({Path(p).parent.name: io.read(p) for p in inputs})
+        io.write(ds, output, attrs=io.provenance({"inputs": inputs}, title="phi(P_DEM)"))
+    elif args.stage == "model":
+        for ds, path in zip(stages.model_curves(cfg["model"]), (args.phi, args.sequence, args.cycle)):
+            io.write(ds, path)
+    elif args.stage == "acoustics":
+        for ds, path in zip(stages.acoustic_fields(cfg["acoustics"]), (args.profiles, args.forces)):
+            io.write(ds, path)
+    elif args.stage == "force-field":
+        io.write(stages.force_field(cfg["dem"]), args.output)
+    elif args.stage == "export":
+        from grains import export
+
+        export.export(io.read(args.state), args.output, pulse=args.pulse)
+    elif args.stage == "warmup":
+        from grains.dem import protocols
+
+        logging.getLogger("grains").setLevel(logging.WARNING)
+        print(f"numba kernels ready in {protocols.warmup(args.threads):.1f} s", file=sys.stderr)
     return 0

@@ -38,10 +38,33 @@ def validate(config: dict) -> dict:
     from grains.dem.packing import rain_params_from_dict
     from grains.dem.params import DEMParams, RestCriterion
 
-    DEMParams.from_dict(config["dem"])
+    from grains.dem.protocols import PulseProtocol
+
+    dem = DEMParams.from_dict(config["dem"])
     rain_params_from_dict(config["packing"]["rain"])
     RestCriterion(**config["packing"]["rest"])
+    pulses = config["pulses"]
+    proto = PulseProtocol.from_dict({k: v for k, v in pulses.items() if k != "seed"})
+    proto.frame_steps(dem.numerics.dt)
+    _check(pulses["seed"] in config["packing"]["seeds"], "pulses.seed", pulses["seed"],
+           f"one of packing.seeds = {config['packing']['seeds']}")
+    series = config["series"]
+    _check(series["intermittent"] in series["cases"], "series.intermittent", series["intermittent"],
+           f"one of series.cases = {sorted(series['cases'])}")
+    P = config["sweep"]["P_DEM"]
+    _check(all(b > a for a, b in zip(P, P[1:])), "sweep.P_DEM", P, "strictly increasing")
+    model = config["model"]
+    _check(model["sigma_max"] > model["sigma_min"], "model.sigma_max", model["sigma_max"],
+           f"> model.sigma_min = {model['sigma_min']}")
+    acoustics = config["acoustics"]
+    _check(acoustics["P_max"] > acoustics["P_min"], "acoustics.P_max", acoustics["P_max"],
+           f"> acoustics.P_min = {acoustics['P_min']}")
     return config
+
+
+def _check(ok: bool, name: str, value, allowed: str) -> None:
+    if not ok:
+        raise ConfigError(f"config {name} = {value!r}: must be {allowed}")
 
 
 def _with_defaults(validator_cls):

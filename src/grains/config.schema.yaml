@@ -5,7 +5,7 @@ description: >-
   (1.0e+4, not 1e4: YAML reads the latter as a string).
 type: object
 additionalProperties: false
-required: [dem, packing]
+required: [dem, packing, single, series, sweep]
 properties:
   dem:
     type: object
@@ -86,3 +86,113 @@ properties:
           hold: {type: integer, minimum: 1, default: 2, description: "consecutive checks that must pass, >= 1"}
           max_time: {type: number, exclusiveMinimum: 0, default: 200.0, description: "give up after this time [sqrt(d/g)], > 0"}
     required: [seeds]
+  execution:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: how jobs use the machine (never a rerun trigger)
+    properties:
+      dem_threads: {type: integer, minimum: 1, default: 2, description: "numba threads of each DEM job (Snakemake scales it down to --cores), >= 1"}
+  pulses:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: one pulse of the focused force (Sec. II.D, III); shared by every protocol
+    properties:
+      seed: {type: integer, minimum: 0, default: 1, description: "packing seed the pulse protocols start from; must be one of packing.seeds"}
+      T_on: {type: number, exclusiveMinimum: 0, default: 2.0, description: "force-on duration [sqrt(d/g)], > 0, a whole number of frames"}
+      frame: {type: number, exclusiveMinimum: 0, default: 0.02, description: "interval between the frames that sample V_f and the rest test [sqrt(d/g)], > 0, a whole number of dt"}
+      motion: {type: number, exclusiveMinimum: 0, default: 0.01, description: "displacement between two frames that counts a grain in V_f [d], > 0 (paper: d/100)"}
+      min_off: {type: number, minimum: 0, default: 1.0, description: "shortest time off before the packing may count as at rest [sqrt(d/g)], >= 0"}
+      rest:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: rest test after switch-off, at every frame, on translational motion only
+        properties:
+          max_speed: {type: number, exclusiveMinimum: 0, default: 5.0e-2, description: "largest translational speed at rest [sqrt(g d)], > 0 (loose: caged rattlers keep moving)"}
+          ke_per_grain: {type: number, exclusiveMinimum: 0, default: 1.0e-6, description: "mean translational kinetic energy per grain at rest [m g d], > 0"}
+          hold: {type: integer, minimum: 1, default: 10, description: "consecutive frames that must pass, >= 1"}
+          max_time: {type: number, exclusiveMinimum: 0, default: 60.0, description: "give up this long after switch-off [sqrt(d/g)], > 0"}
+      unjam:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: the unjamming rule of Sec. III.B
+        properties:
+          distance: {type: number, exclusiveMinimum: 0, default: 1.0, description: "displacement between rest states that counts a grain as moved [d], > 0 (paper: d)"}
+          count: {type: integer, minimum: 0, default: 2, description: "a pulse unjams when more than this many grains moved, >= 0 (paper: 2)"}
+      plane:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: the focal-plane velocity field of Fig. 3(e-g)
+        properties:
+          cell: {type: number, exclusiveMinimum: 0, default: 1.0, description: "side of the square (y, z) cells [d], > 0"}
+          half_width: {type: number, exclusiveMinimum: 0, default: 0.5, description: "grains with |x| < half_width are in the focal plane [d], > 0"}
+  single:
+    type: object
+    additionalProperties: false
+    description: "Fig. 3(e-h): one time-resolved pulse per case"
+    required: [cases]
+    properties:
+      cases:
+        type: object
+        minProperties: 1
+        propertyNames: {pattern: "^[A-Za-z0-9_-]+$"}
+        additionalProperties: {type: number, minimum: 0, description: "pulse amplitude P_DEM = sqrt(F / m g), >= 0"}
+        description: "case name -> P_DEM; names become file names"
+  series:
+    type: object
+    additionalProperties: false
+    description: "Fig. 4: N pulses at constant amplitude per case"
+    required: [cases, intermittent]
+    properties:
+      n_pulses: {type: integer, minimum: 1, default: 20, description: "pulses per series, N >= 1"}
+      cases:
+        type: object
+        minProperties: 1
+        propertyNames: {pattern: "^[A-Za-z0-9_-]+$"}
+        additionalProperties: {type: number, minimum: 0, description: "pulse amplitude P_DEM = sqrt(F / m g), >= 0"}
+        description: "case name -> P_DEM; names become file names"
+      intermittent: {type: string, description: "the case of series.cases shown in Fig. 4(b)"}
+  sweep:
+    type: object
+    additionalProperties: false
+    description: "Fig. 5: amplitudes swept up then down, N pulses per step, on one packing"
+    required: [P_DEM]
+    properties:
+      n_per_step: {type: integer, minimum: 1, default: 5, description: "pulses per amplitude step, N >= 1 (paper's DEM: 5)"}
+      P_DEM:
+        type: array
+        minItems: 2
+        items: {type: number, minimum: 0}
+        description: "increasing branch P_DEM (>= 0, increasing); the decreasing branch retraces it without repeating the top"
+  model:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: "two-state model of Sec. IV.B (Fig. 4(c) line, Fig. 8); stresses in MPa"
+    properties:
+      seed: {type: integer, minimum: 0, default: 1, description: "seed of the model's random numbers, >= 0"}
+      Sigma0: {type: number, default: 0.525, description: "mean internal stress Sigma_0 [MPa]"}
+      omega: {type: number, exclusiveMinimum: 0, default: 0.15, description: "width omega of P(Sigma) [MPa], > 0"}
+      beta_f: {type: number, minimum: 0, default: 20.0, description: "beta_f [MPa-1], >= 0 (paper: 0.02 kPa-1)"}
+      beta_j: {type: number, minimum: 0, default: 200.0, description: "beta_j [MPa-1], >= 0 (paper: 0.2 kPa-1)"}
+      sigma_min: {type: number, minimum: 0, default: 0.5, description: "lowest sigma_p of the phi curve [MPa], >= 0"}
+      sigma_max: {type: number, exclusiveMinimum: 0, default: 1.1, description: "highest sigma_p of the phi curve [MPa], > sigma_min"}
+      n_sigma: {type: integer, minimum: 2, default: 61, description: "amplitudes of the phi curve, >= 2"}
+      n_pulses: {type: integer, minimum: 1, default: 1000, description: "pulses per amplitude of the phi curve, >= 1"}
+      n_realizations: {type: integer, minimum: 1, default: 20, description: "realizations per amplitude of the phi curve, >= 1"}
+      sequence_sigma_p: {type: number, minimum: 0, default: 0.8, description: "sigma_p of the sequence of Fig. 8(a) [MPa], >= 0"}
+      cycle_realizations: {type: integer, minimum: 1, default: 100, description: "realizations of the cycle of Fig. 8(b), >= 1"}
+      cycle_n_per_step: {type: integer, minimum: 1, default: 25, description: "pulses per step of the cycle, N >= 1"}
+  acoustics:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: "Sec. II.B-C estimates (Fig. 1(b) profiles, force orders of magnitude)"
+    properties:
+      P_min: {type: number, exclusiveMinimum: 0, default: 1.0e+4, description: "lowest focal pressure of the force curves [Pa], > 0"}
+      P_max: {type: number, exclusiveMinimum: 0, default: 1.0e+7, description: "highest focal pressure [Pa], > P_min"}
+      n_P: {type: integer, minimum: 2, default: 61, description: "pressures, log-spaced, >= 2"}

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import logging
 
+import numpy as np
 import xarray as xr
 
 from grains import io
@@ -27,4 +28,49 @@ def packing(dem: dict, packing: dict, seed: int, threads: int = 1) -> xr.Dataset
     ds = sim.state().to_dataset()
     ds.attrs.update(io.provenance({"dem": dem, "packing": packing}, seed=seed, threads=threads,
                                   title="Rainfall packing at rest", extra={"cost": cost}))
+    return ds
+
+
+def model_curves(model: dict) -> tuple[xr.Dataset, xr.Dataset, xr.Dataset]:
+    """Stage 5: the two-state model (Sec. IV.B): phi(sigma_p), the sequence of Fig. 8(a), the cycle of Fig. 8(b)."""
+    from grains.model import two_state
+
+    params = two_state.TwoStateParams(Sigma0=model["Sigma0"], omega=model["omega"], beta_f=model["beta_f"],
+                                      beta_j=model["beta_j"])
+    rng = np.random.default_rng(model["seed"])
+    sigma = np.linspace(model["sigma_min"], model["sigma_max"], model["n_sigma"])
+    phi = two_state.fluidized_fraction(sigma, model["n_pulses"], params, rng, model["n_realizations"])
+    phi = phi.assign_coords(sigma_half=((), two_state.crossing(sigma, phi.phi.values),
+                                        io.plain("sigma_p where phi crosses 1/2", two_state.UNIT)))
+    sequence = two_state.constant_series(model["sequence_sigma_p"], model["n_pulses"], params, rng)
+    cycle = two_state.hysteresis_cycle(params, rng, model["cycle_realizations"], model["cycle_n_per_step"])
+    out = []
+    for ds, title in ((phi, "phi(sigma_p)"), (sequence, "constant sigma_p sequence"), (cycle, "cycle")):
+        ds = ds.copy()
+        ds.attrs.update(io.provenance({"model": model}, seed=model["seed"], title=f"Two-state model: {title}"))
+        out.append(ds)
+    return tuple(out)
+
+
+def acoustic_fields(acoustics: dict) -> tuple[xr.Dataset, xr.Dataset]:
+    """Stage 5: Fig. 1(b) pressure profiles and the Sec. II.C force estimates against P."""
+    from grains import acoustics as ac
+    from grains.figures import fig1_profiles
+
+    P = np.geomspace(acoustics["P_min"], acoustics["P_max"], acoustics["n_P"])
+    out = []
+    for ds, title in ((fig1_profiles.profiles(), "pressure profiles of the focused beam"),
+                      (ac.acoustic_forces(P), "forces on a grain against focal pressure")):
+        ds = ds.copy()
+        ds.attrs.update(io.provenance({"acoustics": acoustics}, title=title))
+        out.append(ds)
+    return tuple(out)
+
+
+def force_field(dem: dict, cell: float = 0.1) -> xr.Dataset:
+    """Fig. 2(b): f(x, y, z) / F of Sec. II.D on the planes x = 0 and y = 0, in dB (10 log10 f / F)."""
+    from grains.figures import fig2_packing
+
+    ds = fig2_packing.force_field(DEMParams.from_dict(dem), cell)
+    ds.attrs.update(io.provenance({"dem": dem}, title="Focused force field"))
     return ds

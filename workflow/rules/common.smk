@@ -1,32 +1,119 @@
 # Helpers shared by the rule files: validation, canonical params, code hashes, targets.
+import inspect
 import json
+import hashlib
+import importlib
+from pathlib import Path
 
 from grains import config as grains_config
-from grains._source import source_hash
+from grains._source import PACKAGE_DIR, source_hash
 
 grains_config.validate(config)
 
 
-wildcard_constraints:
-    seed=r"\d+",
+# The engine: every module of grains.dem except the pulse protocols, which only the pulse rules run.
+ENGINE = tuple(
+    f"dem/{p.name}" for p in sorted((PACKAGE_DIR / "dem").glob("*.py")) if p.name != "protocols.py"
+)
+PULSES = (*ENGINE, "dem/protocols.py", "analysis/fluidized.py", "analysis/stress.py", "io.py")
+FIGURE = ("figures/style.py", "io.py")
+
+
+def canonical(obj):
+    """Stable JSON (sorted keys, no whitespace): the form Snakemake compares params in."""
+    return json.dumps(obj, sort_keys=True, separators=(",", ":"), allow_nan=False)
 
 
 def section_json(*keys):
-    """One config section as canonical JSON (sorted keys): the params Snakemake compares."""
+    """One config section as canonical JSON: the params Snakemake compares."""
     node = config
     for key in keys:
         node = node[key]
-    return json.dumps(node, sort_keys=True, separators=(",", ":"))
+    return canonical(node)
 
 
-def code(*subpackages):
-    """Hash of the package source a rule executes: editing it reruns the rule."""
-    return source_hash(subpackages)
+def code(*parts):
+    """Hash of the package source a rule executes: editing it reruns the rule and what follows.
+
+    A part is a subpackage ("dem"), a module ("io.py", "dem/rest.py") or one function of a module
+    shared by several stages ("stages.py:model_curves").
+    """
+    h = hashlib.sha256()
+    for part in parts:
+        if ":" in part:
+            where, name = part.split(":")
+            mod = importlib.import_module(".".join(("grains", *Path(where).with_suffix("").parts)))
+            h.update(part.encode() + inspect.getsource(getattr(mod, name)).encode())
+        else:
+            h.update(part.encode() + source_hash((part,)).encode())
+    return h.hexdigest()[:16]
+
+
+def seed():
+    return config["pulses"]["seed"]
+
+
+def packing_file(wildcards):
+    return f"results/packing/seed{wildcards.seed}.nc"
+
+
+def single_case_json(wildcards):
+    return canonical({"P_DEM": config["single"]["cases"][wildcards.case]})
+
+
+def series_case_json(wildcards):
+    return canonical(
+        {
+            "P_DEM": config["series"]["cases"][wildcards.case],
+            "n_pulses": config["series"]["n_pulses"],
+        }
+    )
 
 
 def packing_files():
     return expand("results/packing/seed{seed}.nc", seed=config["packing"]["seeds"])
 
 
+def single_files():
+    return expand(
+        "results/pulses/single/{case}/seed{seed}.nc",
+        case=sorted(config["single"]["cases"]),
+        seed=seed(),
+    )
+
+
+def series_summaries():
+    return expand(
+        "results/pulses/series/{case}/seed{seed}_summary.nc",
+        case=sorted(config["series"]["cases"]),
+        seed=seed(),
+    )
+
+
+def intermittent_summary():
+    return f"results/pulses/series/{config['series']['intermittent']}/seed{seed()}_summary.nc"
+
+
+def sweep_summary():
+    return f"results/pulses/sweep/seed{seed()}_summary.nc"
+
+
+FIGURES = ("fig1b_profiles", "fig2_packing", "fig3_unjamming", "fig4_intermittency", "fig5_hysteresis",
+           "fig8_model", "fig_acoustic_forces")
+
+
+def figure_files():
+    return expand("results/figures/{name}.{ext}", name=FIGURES, ext=("pdf", "png"))
+
+
 def all_targets():
-    return packing_files()
+    return packing_files() + figure_files()
+
+
+def warmup_kernels():
+    """Compile (or load) every numba kernel once, serially, before any job starts (never on a dry
+    run): concurrent jobs then only read the cache, keyed by the package source hash."""
+    import subprocess
+    import sys
+
+    subprocess.run([sys.executable, "-m", "grains", "warmup"], check=True)

@@ -5,13 +5,13 @@ rule make_packing:
         "results/logs/make_packing/seed{seed}.log",
     benchmark:
         "results/benchmarks/make_packing/seed{seed}.tsv"
-    threads: 2
+    threads: config["execution"]["dem_threads"]
     resources:
         mem_mb=1000,
         runtime=60,
     params:
         dem=section_json("dem"),
         packing=section_json("packing"),
-        code=code("dem", "io.py", "stages.py"),
+        code=code(*ENGINE, "io.py", "stages.py:packing"),
     script:
         "../scripts/make_packing.py"

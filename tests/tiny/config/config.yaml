@@ -1,7 +1,27 @@
-# Tiny configuration for CI: a few hundred grains in a narrow box, run end to end in minutes.
+# Tiny configuration for CI: 250 grains in a narrow box, every stage and figure in a few minutes.
+# Physics is not the point here (the pile is ~6 d high): the DAG, the files and the reruns are.
 dem:
   grains: {n: 250}
   box: {L_x: 6.0, L_y: 6.0, L_z: 16.0}
 packing:
   seeds: [1]
   rain: {layer: 5.0}
+  rest: {max_speed: 1.0e-2, ke_per_grain: 1.0e-6}
+execution:
+  dem_threads: 1
+pulses:
+  seed: 1
+  T_on: 0.5
+  min_off: 0.5
+  rest: {max_speed: 5.0e-2, ke_per_grain: 1.0e-5, max_time: 30.0}
+single:
+  cases: {weak: 1.0, strong: 3.0}
+series:
+  n_pulses: 3
+  cases: {low: 1.5, high: 3.0}
+  intermittent: high
+sweep:
+  n_per_step: 2
+  P_DEM: [1.5, 3.0]
+model: {n_pulses: 200, n_realizations: 4, n_sigma: 21, cycle_realizations: 10}
+acoustics: {n_P: 11}

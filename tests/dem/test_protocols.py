@@ -1,0 +1,75 @@
+"""Pulse protocols (Sec. III): one pulse, series with the unjamming rule, and resume after a kill."""
+
+import numpy as np
+import pytest
+import xarray as xr
+
+from grains.dem import protocols
+from grains.dem.packing import RainParams, rainfall
+from grains.dem.params import DEMParams, RestCriterion
+from grains.errors import ConfigError
+
+DEM = {"grains": {"n": 120}, "box": {"L_x": 5.0, "L_y": 5.0, "L_z": 12.0}}
+PULSES = {"T_on": 1.0, "min_off": 0.3, "rest": {"max_speed": 5.0e-2, "ke_per_grain": 1.0e-5, "max_time": 30.0}}
+
+
+@pytest.fixture(scope="module")
+def packing():
+    """120 grains rained into a 5 x 5 x 12 box and settled (translational rest, 1e-2 sqrt(g d))."""
+    sim = rainfall(DEMParams.from_dict(DEM), RainParams(layer=4.0),
+                   RestCriterion(max_speed=1.0e-2, ke_per_grain=1.0e-6), seed=3, threads=1)
+    return sim.state().to_dataset()
+
+
+class Interrupt(Exception):
+    pass
+
+
+def test_protocol_refuses_T_on_off_the_frame_grid():
+    """T_on must be a whole number of frames, the frame a whole number of time steps."""
+    with pytest.raises(ConfigError, match="pulses.T_on"):
+        protocols.PulseProtocol.from_dict({"T_on": 0.25, "frame": 0.1})
+    with pytest.raises(ConfigError, match="pulses.frame"):
+        protocols.PulseProtocol.from_dict({"frame": 0.10001}).frame_steps(5.0e-4)
+
+
+def test_sweep_goes_up_then_retraces_down_without_repeating_the_top():
+    P, branch = protocols.sweep_amplitudes([1.0, 2.0, 3.0])
+    assert P.tolist() == [1.0, 2.0, 3.0, 2.0, 1.0]
+    assert branch.tolist() == [1, 1, 1, 0, 0]
+
+
+@pytest.mark.slow
+def test_zero_amplitude_pulse_moves_nothing_and_a_strong_one_unjams(packing):
+    """P_DEM = 0: no grain moves d/100 in a frame (V = 0), none moves d; P_DEM = 5 (F = 25 m g on a
+    pile ~3 d high) lifts the focus region: more than 2 grains move farther than d."""
+    summary, rest, last = protocols.pulse_series(packing, DEM, PULSES, [0.0, 5.0], threads=1)
+    assert summary.V.values[0] == 0.0
+    assert summary.unjammed.values.tolist() == [0, 1]
+    assert summary.n_moved.values[1] > 2
+    assert rest.stress.shape == (2, 120, 6) and rest.Z.shape == (2, 120)
+    # the restart state is the last rest state
+    np.testing.assert_array_equal(last.x.values, rest.x_rest.values[-1])
+
+
+@pytest.mark.slow
+def test_killed_series_resumes_bit_identical(packing, tmp_path):
+    """Kill after pulse 2 of 3, rerun: same bits as an uninterrupted run (no tolerance: the engine is
+    deterministic and a reloaded state continues bit-identically); the checkpoint is removed."""
+    P = [3.0, 1.0, 3.0]
+    ref = protocols.pulse_series(packing, DEM, PULSES, P, threads=1)
+
+    def kill(k):
+        if k == 2:
+            raise Interrupt
+
+    ck = tmp_path / "ck"
+    with pytest.raises(Interrupt):
+        protocols.pulse_series(packing, DEM, PULSES, P, threads=1, checkpoint_dir=ck, after_pulse=kill)
+    assert (ck / protocols.CHECKPOINT).exists()
+    done = []
+    resumed = protocols.pulse_series(packing, DEM, PULSES, P, threads=1, checkpoint_dir=ck, after_pulse=done.append)
+    assert done == [3]  # only the last pulse ran again
+    for a, b in zip(ref, resumed):
+        xr.testing.assert_identical(a, b)
+    assert not ck.exists()

@@ -1,0 +1,178 @@
+"""The Snakemake workflow on the tiny config, end to end, in a private copy of the repository (Snakefile,
+workflow/, the package source and the tiny config in a temporary folder, imported through PYTHONPATH):
+every figure is made, an unchanged rerun does nothing, and a changed parameter, a changed module or
+-R reruns exactly the jobs downstream of it. The copy keeps concurrent edits of the checkout out."""
+
+import os
+import re
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import xarray as xr
+
+ROOT = Path(__file__).resolve().parents[2]
+SNAKEMAKE = str(Path(sys.executable).with_name("snakemake"))
+FIGURES = ["fig1b_profiles", "fig2_packing", "fig3_unjamming", "fig4_intermittency", "fig5_hysteresis",
+           "fig8_model", "fig_acoustic_forces"]
+NOTHING = "Nothing to be done (all requested files are present and up to date)."
+
+pytestmark = pytest.mark.slow
+
+
+def copy_repo(dest: Path, config: Path) -> Path:
+    shutil.copy(ROOT / "Snakefile", dest / "Snakefile")
+    shutil.copytree(ROOT / "workflow", dest / "workflow", ignore=shutil.ignore_patterns("__pycache__"))
+    shutil.copytree(ROOT / "src" / "grains", dest / "src" / "grains", ignore=shutil.ignore_patterns("__pycache__"))
+    (dest / "config").mkdir()
+    shutil.copy(config, dest / "config" / "config.yaml")
+    return dest
+
+
+def snakemake(repo: Path, *args, check=True, timeout=600) -> str:
+    env = {**os.environ, "PYTHONPATH": str(repo / "src")}
+    out = subprocess.run([SNAKEMAKE, "--cores", "2", "--directory", str(repo), "--snakefile",
+                          str(repo / "Snakefile"), *args], capture_output=True, text=True, env=env,
+                         timeout=timeout)
+    text = out.stdout + out.stderr
+    if check and out.returncode != 0:
+        raise AssertionError(f"snakemake {' '.join(args)} failed ({out.returncode}):\n{text[-4000:]}")
+    return text
+
+
+def planned(text: str) -> dict[str, int]:
+    """The 'Job stats' table of a (dry) run: rule -> job count."""
+    if NOTHING in text:
+        return {}
+    block = text.split("Job stats:")[1].split("total")[0]
+    return {m.group(1): int(m.group(2)) for m in re.finditer(r"^(\w+)\s+(\d+)\s*$", block, re.M)}
+
+
+@pytest.fixture(scope="module")
+def tiny(tmp_path_factory):
+    """The tiny config run end to end once (under 3 minutes on 2 cores, numba cache warm or not)."""
+    repo = copy_repo(tmp_path_factory.mktemp("tiny"), ROOT / "tests" / "tiny" / "config" / "config.yaml")
+    snakemake(repo)
+    yield repo
+    shutil.rmtree(repo, ignore_errors=True)
+
+
+@pytest.mark.parametrize("config, expected", [
+    ("config/config.yaml", {"run_pulse_series": 6, "run_single_pulse": 3, "run_amplitude_sweep": 1}),
+    ("config/paper.yaml", {"run_pulse_series": 6, "run_single_pulse": 3, "run_amplitude_sweep": 1}),
+])
+def test_dry_run_builds_the_whole_dag(tmp_path, config, expected):
+    repo = copy_repo(tmp_path, ROOT / config)
+    jobs = planned(snakemake(repo, "-n"))
+    for rule, count in expected.items():
+        assert jobs[rule] == count
+    assert {f"plot_{name}" for name in FIGURES} <= set(jobs)
+
+
+def test_tiny_run_makes_every_figure_and_cf_datasets(tiny):
+    for name in FIGURES:
+        for ext in ("pdf", "png"):
+            assert (tiny / "results" / "figures" / f"{name}.{ext}").stat().st_size > 1000
+    for path in (tiny / "results").rglob("*.nc"):
+        ds = xr.open_dataset(path, decode_times=False)
+        for name, var in ds.variables.items():
+            assert {"units", "long_name"} <= set(var.attrs), f"{path.name}:{name}"
+        assert "grains_source_hash" in ds.attrs and "package_versions" in ds.attrs, path.name
+        ds.close()
+    assert not any((tiny / "results" / "checkpoints").rglob("*.nc"))  # removed on success
+
+
+def test_unchanged_rerun_does_nothing(tiny):
+    assert NOTHING in snakemake(tiny, "-n")
+
+
+def test_forcerun_of_the_model_lists_exactly_its_downstream_jobs(tiny):
+    jobs = planned(snakemake(tiny, "-n", "-R", "make_model_curves"))
+    assert jobs == {"make_model_curves": 1, "plot_fig4_intermittency": 1, "plot_fig8_model": 1, "all": 1}
+    jobs = planned(snakemake(tiny, "-n", "-R", "make_phi"))
+    assert jobs == {"make_phi": 1, "plot_fig4_intermittency": 1, "all": 1}
+
+
+def _edited(path: Path, old: str, new: str):
+    text = path.read_text()
+    assert old in text
+    path.write_text(text.replace(old, new, 1))
+    return text
+
+
+def test_a_changed_parameter_reruns_its_stage_and_downstream_only(tiny):
+    config = tiny / "config" / "config.yaml"
+    original = _edited(config, "n_per_step: 2", "n_per_step: 3")
+    try:
+        jobs = planned(snakemake(tiny, "-n"))
+    finally:
+        config.write_text(original)
+    assert jobs == {"run_amplitude_sweep": 1, "plot_fig5_hysteresis": 1, "all": 1}
+
+
+@pytest.mark.parametrize("module, expected", [
+    ("figures/fig5_hysteresis.py", {"plot_fig5_hysteresis": 1, "all": 1}),
+    ("dem/protocols.py", {"run_single_pulse": 2, "run_pulse_series": 2, "run_amplitude_sweep": 1, "make_phi": 1,
+                          "plot_fig3_unjamming": 1, "plot_fig4_intermittency": 1, "plot_fig5_hysteresis": 1,
+                          "all": 1}),
+])
+def test_a_changed_module_reruns_the_rules_that_execute_it(tiny, module, expected):
+    path = tiny / "src" / "grains" / module
+    original = path.read_text()
+    path.write_text(original + "\n# an edit\n")
+    try:
+        jobs = planned(snakemake(tiny, "-n"))
+    finally:
+        path.write_text(original)
+    assert jobs == expected
+
+
+def test_report_is_built(tiny):
+    snakemake(tiny, "--report", str(tiny / "report.zip"))
+    assert (tiny / "report.zip").stat().st_size > 10_000
+
+
+def test_any_saved_state_exports_on_demand(tiny):
+    targets = ["results/view/packing/seed1.xyz", "results/view/pulses/series/high/seed1_last.vtk",
+               "results/view/pulses/series/high/seed1_rest_pulse2.xyz"]
+    snakemake(tiny, *targets)
+    lines = (tiny / targets[2]).read_text().splitlines()
+    assert int(lines[0]) == 250 and "coordination:I:1" in lines[1]
+    assert "POINT_DATA 250" in (tiny / targets[1]).read_text()
+
+
+def test_killed_sweep_resumes_from_its_checkpoint_and_ends_bit_identical(tiny, tmp_path):
+    """Kill the forced sweep once a checkpoint exists, run the same command again: the job resumes after its
+    last completed pulse (the log says so) and its outputs equal the uninterrupted run's, bit for bit (attrs aside:
+    they hold the time of writing)."""
+    import time
+
+    repo = tmp_path / "repo"
+    shutil.copytree(tiny, repo, symlinks=True)
+    reference = {k: xr.load_dataset(repo / f"results/pulses/sweep/seed1_{k}.nc") for k in ("summary", "last")}
+    env = {**os.environ, "PYTHONPATH": str(repo / "src")}
+    cmd = [SNAKEMAKE, "--cores", "1", "--directory", str(repo), "--snakefile", str(repo / "Snakefile"),
+           "-R", "run_amplitude_sweep", "--until", "run_amplitude_sweep"]
+    proc = subprocess.Popen(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+    checkpoints = repo / "results" / "checkpoints" / "run_amplitude_sweep"
+    deadline = time.time() + 240
+    while not list(checkpoints.rglob("checkpoint.nc")) and time.time() < deadline and proc.poll() is None:
+        time.sleep(0.2)
+    assert proc.poll() is None, "the sweep finished before it could be killed"
+    # kill the whole session: Snakemake and the job it spawned (which may sit in its own process group)
+    subprocess.run(["pkill", "-KILL", "-s", str(proc.pid)], check=False)
+    proc.wait()
+    deadline = time.time() + 30
+    while subprocess.run(["pgrep", "-s", str(proc.pid)], capture_output=True).returncode == 0:
+        assert time.time() < deadline, "the killed job is still running"
+        time.sleep(0.2)
+    assert list(checkpoints.rglob("checkpoint.nc"))
+    snakemake(repo, "--unlock")
+    out = snakemake(repo, *cmd[7:])  # the same command again: -R forces the job, which finds its checkpoint
+    log = (repo / "results/logs/run_amplitude_sweep/seed1.log").read_text()
+    assert "resuming from" in log, out[-3000:]
+    for k, ref in reference.items():
+        xr.testing.assert_equal(xr.load_dataset(repo / f"results/pulses/sweep/seed1_{k}.nc"), ref)
+    assert not list(checkpoints.rglob("checkpoint.nc"))

@@ -1,0 +1,40 @@
+# Stage 5: the two-state model of Sec. IV.B and the acoustic estimates of Sec. II.B-C.
+
+
+rule make_model_curves:
+    output:
+        phi="results/model/phi.nc",
+        sequence="results/model/sequence.nc",
+        cycle="results/model/cycle.nc",
+    log:
+        "results/logs/make_model_curves/model.log",
+    benchmark:
+        "results/benchmarks/make_model_curves/model.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    params:
+        model=section_json("model"),
+        code=code("model/two_state.py", "stages.py:model_curves", "io.py"),
+    script:
+        "../scripts/make_model_curves.py"
+
+
+rule make_acoustic_fields:
+    output:
+        profiles="results/acoustics/profiles.nc",
+        forces="results/acoustics/forces.nc",
+    log:
+        "results/logs/make_acoustic_fields/acoustics.log",
+    benchmark:
+        "results/benchmarks/make_acoustic_fields/acoustics.tsv"
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    params:
+        acoustics=section_json("acoustics"),
+        code=code("acoustics.py", "figures/fig1_profiles.py:profiles", "stages.py:acoustic_fields", "io.py"),
+    script:
+        "../scripts/make_acoustic_fields.py"

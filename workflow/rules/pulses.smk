@@ -1,0 +1,73 @@
+# Stage 2: the three pulse protocols of Sec. III on the packing of seed pulses.seed.
+# Series and sweep keep a resumable checkpoint after every pulse in results/checkpoints/ (outside
+# the declared outputs, which Snakemake deletes before a job runs), removed once the outputs exist.
+
+
+rule run_single_pulse:
+    input:
+        packing=packing_file,
+    output:
+        "results/pulses/single/{case}/seed{seed}.nc",
+    log:
+        "results/logs/run_single_pulse/{case}_seed{seed}.log",
+    benchmark:
+        "results/benchmarks/run_single_pulse/{case}_seed{seed}.tsv"
+    threads: config["execution"]["dem_threads"]
+    resources:
+        mem_mb=1000,
+        runtime=30,
+    params:
+        dem=section_json("dem"),
+        pulses=section_json("pulses"),
+        case=single_case_json,
+        code=code(*PULSES),
+    script:
+        "../scripts/run_single_pulse.py"
+
+
+rule run_pulse_series:
+    input:
+        packing=packing_file,
+    output:
+        summary="results/pulses/series/{case}/seed{seed}_summary.nc",
+        rest="results/pulses/series/{case}/seed{seed}_rest.nc",
+        last="results/pulses/series/{case}/seed{seed}_last.nc",
+    log:
+        "results/logs/run_pulse_series/{case}_seed{seed}.log",
+    benchmark:
+        "results/benchmarks/run_pulse_series/{case}_seed{seed}.tsv"
+    threads: config["execution"]["dem_threads"]
+    resources:
+        mem_mb=2000,
+        runtime=120,
+    params:
+        dem=section_json("dem"),
+        pulses=section_json("pulses"),
+        case=series_case_json,
+        code=code(*PULSES),
+    script:
+        "../scripts/run_pulse_series.py"
+
+
+rule run_amplitude_sweep:
+    input:
+        packing=packing_file,
+    output:
+        summary="results/pulses/sweep/seed{seed}_summary.nc",
+        rest="results/pulses/sweep/seed{seed}_rest.nc",
+        last="results/pulses/sweep/seed{seed}_last.nc",
+    log:
+        "results/logs/run_amplitude_sweep/seed{seed}.log",
+    benchmark:
+        "results/benchmarks/run_amplitude_sweep/seed{seed}.tsv"
+    threads: config["execution"]["dem_threads"]
+    resources:
+        mem_mb=2000,
+        runtime=240,
+    params:
+        dem=section_json("dem"),
+        pulses=section_json("pulses"),
+        sweep=section_json("sweep"),
+        code=code(*PULSES),
+    script:
+        "../scripts/run_amplitude_sweep.py"

@@ -1,0 +1,45 @@
+# Viewing on demand (never part of `all`): any saved state to extended XYZ (OVITO) or legacy VTK
+# (ParaView), e.g. `snakemake --cores 1 results/view/packing/seed1.xyz` or, for rest state 3 of a
+# series, `snakemake --cores 1 results/view/pulses/series/intermittent/seed1_rest_pulse3.vtk`.
+
+
+rule export_state:
+    input:
+        "results/{stem}.nc",
+    output:
+        "results/view/{stem}.{fmt}",
+    wildcard_constraints:
+        stem=r"(?!view/)(?!.*_pulse\d+$)[A-Za-z0-9_/-]+",
+        fmt="xyz|vtk",
+    log:
+        "results/logs/export_state/{stem}.{fmt}.log",
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    params:
+        pulse="",
+        code=code("export.py", "io.py"),
+    script:
+        "../scripts/export_state.py"
+
+
+rule export_rest_state:
+    input:
+        "results/{stem}.nc",
+    output:
+        "results/view/{stem}_pulse{pulse}.{fmt}",
+    wildcard_constraints:
+        stem=r"(?!view/)[A-Za-z0-9_/-]+",
+        pulse=r"\d+",
+        fmt="xyz|vtk",
+    log:
+        "results/logs/export_rest_state/{stem}_pulse{pulse}.{fmt}.log",
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    params:
+        code=code("export.py", "io.py"),
+    script:
+        "../scripts/export_state.py"
