@@ -80,11 +80,12 @@ properties:
         additionalProperties: false
         default: {}
         properties:
-          max_speed: {type: number, exclusiveMinimum: 0, default: 1.0e-3, description: "largest translational speed at rest [sqrt(g d)], > 0"}
+          max_speed: {type: number, exclusiveMinimum: 0, default: 5.0e-3, description: "largest translational speed at rest [sqrt(g d)], > 0 (a floor rattler rolls forever at ~1e-3)"}
           ke_per_grain: {type: number, exclusiveMinimum: 0, default: 1.0e-8, description: "mean translational kinetic energy per grain at rest [m g d], > 0"}
           check_every: {type: number, exclusiveMinimum: 0, default: 0.25, description: "interval between rest checks [sqrt(d/g)], > 0"}
           hold: {type: integer, minimum: 1, default: 2, description: "consecutive checks that must pass, >= 1"}
           max_time: {type: number, exclusiveMinimum: 0, default: 200.0, description: "give up after this time [sqrt(d/g)], > 0"}
+          max_force: {type: [number, "null"], exclusiveMinimum: 0, default: null, description: "largest net force on a grain at rest [m g], > 0; null: not tested"}
     required: [seeds]
   execution:
     type: object
@@ -114,6 +115,7 @@ properties:
           ke_per_grain: {type: number, exclusiveMinimum: 0, default: 1.0e-6, description: "mean translational kinetic energy per grain at rest [m g d], > 0"}
           hold: {type: integer, minimum: 1, default: 10, description: "consecutive frames that must pass, >= 1"}
           max_time: {type: number, exclusiveMinimum: 0, default: 60.0, description: "give up this long after switch-off [sqrt(d/g)], > 0"}
+          max_force: {type: [number, "null"], exclusiveMinimum: 0, default: null, description: "largest net force on a grain at rest [m g], > 0; null: not tested"}
       unjam:
         type: object
         additionalProperties: false
