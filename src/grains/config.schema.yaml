@@ -189,6 +189,25 @@ properties:
       sequence_sigma_p: {type: number, minimum: 0, default: 0.8, description: "sigma_p of the sequence of Fig. 8(a) [MPa], >= 0"}
       cycle_realizations: {type: integer, minimum: 1, default: 100, description: "realizations of the cycle of Fig. 8(b), >= 1"}
       cycle_n_per_step: {type: integer, minimum: 1, default: 25, description: "pulses per step of the cycle, N >= 1"}
+      study:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: "parameter study of Sec. IV.B: beta_f, beta_j and N changed one at a time"
+        properties:
+          factors:
+            type: array
+            minItems: 1
+            items: {type: number, exclusiveMinimum: 0}
+            default: [0.25, 0.5, 2.0, 4.0]
+            description: "factors applied to beta_f and to beta_j, each > 0"
+          N:
+            type: array
+            minItems: 1
+            items: {type: integer, minimum: 1}
+            default: [5, 10, 50, 100]
+            description: "pulses per step of the cycle, each >= 1"
+          cycle_realizations: {type: integer, minimum: 1, default: 100, description: "realizations of each cycle, >= 1"}
   acoustics:
     type: object
     additionalProperties: false

@@ -52,6 +52,32 @@ def model_curves(model: dict) -> tuple[xr.Dataset, xr.Dataset, xr.Dataset]:
     return tuple(out)
 
 
+def model_study(model: dict) -> tuple[xr.Dataset, xr.Dataset]:
+    """Stage 5: how phi(sigma_p) and the loop shift with beta_f, beta_j and N (one at a time, by the
+    factors and N values of ``model.study``), and with the distribution of Sigma (Sec. IV.B)."""
+    from grains.model import two_state
+
+    params = two_state.TwoStateParams(Sigma0=model["Sigma0"], omega=model["omega"], beta_f=model["beta_f"],
+                                      beta_j=model["beta_j"])
+    study = model["study"]
+    rng = np.random.default_rng(model["seed"])
+    sigma = np.linspace(model["sigma_min"], model["sigma_max"], model["n_sigma"])
+    factors = np.asarray(study["factors"], float)
+    parameters = two_state.parameter_study(
+        params, rng, beta_f_values=params.beta_f * factors, beta_j_values=params.beta_j * factors,
+        N_values=study["N"], sigma_p=sigma, n_pulses=model["n_pulses"], n_realizations=model["n_realizations"],
+        n_cycles=study["cycle_realizations"])
+    distributions = two_state.distribution_study(
+        params, rng, sigma, model["n_pulses"], model["n_realizations"], study["cycle_realizations"],
+        model["cycle_n_per_step"])
+    out = []
+    for ds, title in ((parameters, "parameter study"), (distributions, "distributions of Sigma")):
+        ds = ds.copy()
+        ds.attrs.update(io.provenance({"model": model}, seed=model["seed"], title=f"Two-state model: {title}"))
+        out.append(ds)
+    return tuple(out)
+
+
 def acoustic_fields(acoustics: dict) -> tuple[xr.Dataset, xr.Dataset]:
     """Stage 5: Fig. 1(b) pressure profiles and the Sec. II.C force estimates against P."""
     from grains import acoustics as ac

@@ -159,3 +159,17 @@ def test_bad_parameters_are_refused_with_their_name():
         ts.TwoStateParams(distribution="cauchy")
     with pytest.raises(ConfigError, match="sigma_max"):
         ts.cycle_amplitudes(1.2, 0.07)
+
+
+def test_distribution_study_uniform_fluidizes_every_pulse_above_its_largest_Sigma():
+    """A uniform Sigma of mean Sigma0 and sd s is bounded by Sigma0 + sqrt(3) s: above it every pulse
+    fluidizes (phi = 1 exactly); the Gaussian's unbounded tail keeps phi < 1 just above that bound."""
+    from grains.io import check_attributes
+    from grains.model.two_state import PAPER, distribution_study
+
+    top = PAPER.Sigma0 + np.sqrt(3.0) * PAPER.sd
+    sigma_p = np.array([top + 0.005, top + 0.02])
+    ds = distribution_study(PAPER, np.random.default_rng(4), sigma_p, n_pulses=400, n_realizations=10, n_cycles=5)
+    check_attributes(ds)
+    assert np.all(ds.phi.sel(distribution="uniform").values == 1.0)
+    assert ds.phi.sel(distribution="gaussian").values[0] < 1.0

@@ -99,7 +99,7 @@ def sweep_summary():
 
 
 FIGURES = ("fig1b_profiles", "fig2_packing", "fig3_unjamming", "fig4_intermittency", "fig5_hysteresis",
-           "fig8_model", "fig_acoustic_forces")
+           "fig8_model", "fig_acoustic_forces", "fig_model_study")
 
 
 def figure_files():

@@ -169,3 +169,24 @@ rule plot_fig_acoustic_forces:
         code=code("figures/fig_acoustic_forces.py", *FIGURE),
     script:
         "../scripts/plot_fig_acoustic_forces.py"
+
+
+rule plot_fig_model_study:
+    input:
+        parameters="results/model/parameter_study.nc",
+        distributions="results/model/distribution_study.nc",
+    output:
+        pdf=report("results/figures/fig_model_study.pdf", caption="../report/fig_model_study.rst", category="model"),
+        png="results/figures/fig_model_study.png",
+    log:
+        "results/logs/plot_fig_model_study/fig.log",
+    benchmark:
+        "results/benchmarks/plot_fig_model_study/fig.tsv"
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    params:
+        code=code("figures/fig_model_study.py", *FIGURE),
+    script:
+        "../scripts/plot_fig_model_study.py"

@@ -38,3 +38,22 @@ rule make_acoustic_fields:
         code=code("acoustics.py", "figures/fig1_profiles.py:profiles", "stages.py:acoustic_fields", "io.py"),
     script:
         "../scripts/make_acoustic_fields.py"
+
+
+rule make_model_study:
+    output:
+        parameters="results/model/parameter_study.nc",
+        distributions="results/model/distribution_study.nc",
+    log:
+        "results/logs/make_model_study/model.log",
+    benchmark:
+        "results/benchmarks/make_model_study/model.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    params:
+        model=section_json("model"),
+        code=code("model/two_state.py", "stages.py:model_study", "io.py"),
+    script:
+        "../scripts/make_model_study.py"

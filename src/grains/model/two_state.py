@@ -348,3 +348,33 @@ def parameter_study(params: TwoStateParams, rng: np.random.Generator, beta_f_val
         attrs=_param_attrs(params),
     )
 
+
+def distribution_study(params: TwoStateParams, rng: np.random.Generator, sigma_p, n_pulses: int = 1000,
+                       n_realizations: int = 20, n_cycles: int = 100, n_per_step: int = 25) -> xr.Dataset:
+    """phi(sigma_p) and the loop thresholds for each Sigma distribution of the same mean and variance
+    (Sec. IV.B: "not significantly affected by the probability density function")."""
+    sigma_p = np.asarray(sigma_p, float)
+    phis, half, up, down = [], [], [], []
+    for name in DISTRIBUTIONS:
+        p = TwoStateParams(params.Sigma0, params.omega, params.beta_f, params.beta_j, name)
+        phi = fluidized_fraction(sigma_p, n_pulses, p, rng, n_realizations).phi.values
+        phis.append(phi)
+        half.append(crossing(sigma_p, phi))
+        u, d = loop_thresholds(hysteresis_cycle(p, rng, n_cycles, n_per_step))
+        up.append(u)
+        down.append(d)
+    return xr.Dataset(
+        {
+            "phi": (("distribution", "sigma_p"), np.array(phis),
+                    plain("fraction of pulses that fluidize, phi", "1")),
+            "sigma_half": ("distribution", half, plain("sigma_p where phi = 1/2", UNIT)),
+            "sigma_up": ("distribution", up, plain("increasing-branch threshold, mean cycle crosses 1/2", UNIT)),
+            "sigma_down": ("distribution", down,
+                           plain("decreasing-branch threshold, mean cycle crosses 1/2", UNIT)),
+        },
+        coords={
+            "distribution": ("distribution", np.array(DISTRIBUTIONS), plain("distribution of Sigma")),
+            "sigma_p": ("sigma_p", sigma_p, plain("pulse stress sigma_p", UNIT)),
+        },
+        attrs=_param_attrs(params),
+    )
