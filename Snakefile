@@ -19,8 +19,10 @@ wildcard_constraints:
 include: "workflow/rules/common.smk"
 include: "workflow/rules/packing.smk"
 include: "workflow/rules/pulses.smk"
+include: "workflow/rules/stress.smk"
 include: "workflow/rules/statistics.smk"
 include: "workflow/rules/model.smk"
+include: "workflow/rules/fit.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/view.smk"
 

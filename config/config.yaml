@@ -39,3 +39,10 @@ sweep:
   P_DEM: [4.0, 4.5, 5.0, 5.5, 6.0, 6.5, 7.0, 7.5]
 model: {seed: 1, n_pulses: 1000, n_realizations: 20, cycle_realizations: 100}
 acoustics: {P_min: 1.0e+4, P_max: 1.0e+7, n_P: 61}
+stress:
+  regimes: {jammed: s50, intermittent: s60, fluidized: s70}
+  maps: {spacing: 0.5, width: 1.0}
+  statistics: {bins: 60, tail_quantile: 0.9, phi_min: 0.3, focal_k: 2.0}
+  chains: {x0: 0.0, half_width: 0.5}
+fit: {scale: 1.0, n_bins: 400, level: 0.95, profile: true, seed: 1, n_pulses: 1000, n_realizations: 20,
+      n_P: 41, cycle_realizations: 200}

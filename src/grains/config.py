@@ -51,6 +51,9 @@ def validate(config: dict) -> dict:
     series = config["series"]
     _check(series["intermittent"] in series["cases"], "series.intermittent", series["intermittent"],
            f"one of series.cases = {sorted(series['cases'])}")
+    for regime, case in config["stress"]["regimes"].items():
+        _check(case in series["cases"], f"stress.regimes.{regime}", case,
+               f"one of series.cases = {sorted(series['cases'])}")
     P = config["sweep"]["P_DEM"]
     _check(all(b > a for a, b in zip(P, P[1:])), "sweep.P_DEM", P, "strictly increasing")
     model = config["model"]

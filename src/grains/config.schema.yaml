@@ -5,7 +5,7 @@ description: >-
   (1.0e+4, not 1e4: YAML reads the latter as a string).
 type: object
 additionalProperties: false
-required: [dem, packing, single, series, sweep]
+required: [dem, packing, single, series, sweep, stress]
 properties:
   dem:
     type: object
@@ -217,3 +217,71 @@ properties:
       P_min: {type: number, exclusiveMinimum: 0, default: 1.0e+4, description: "lowest focal pressure of the force curves [Pa], > 0"}
       P_max: {type: number, exclusiveMinimum: 0, default: 1.0e+7, description: "highest focal pressure [Pa], > P_min"}
       n_P: {type: integer, minimum: 2, default: 61, description: "pressures, log-spaced, >= 2"}
+  stress:
+    type: object
+    additionalProperties: false
+    description: "Sec. IV.A: pressure maps of the rest states of the series (Figs. 6, 7)"
+    required: [regimes]
+    properties:
+      regimes:
+        type: object
+        additionalProperties: false
+        required: [jammed, intermittent, fluidized]
+        description: "series cases (keys of series.cases) of the three regimes of Fig. 7(c); Fig. 6 uses fluidized"
+        properties:
+          jammed: {type: string, description: "series case of the jammed regime (paper: P_DEM = 9)"}
+          intermittent: {type: string, description: "series case of the intermittent regime (paper: P_DEM = 10)"}
+          fluidized: {type: string, description: "series case of the unjamming regime (paper: P_DEM = 11)"}
+      maps:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: "coarse-grained maps averaged over x; computed on the whole box, cropped to the region"
+        properties:
+          spacing: {type: number, exclusiveMinimum: 0, default: 0.5, description: "map cell size h [d], > 0"}
+          width: {type: number, exclusiveMinimum: 0, default: 1.0, description: "Gaussian kernel width w [d], > 0 (cut off at 3 w)"}
+          y_half: {type: number, exclusiveMinimum: 0, description: "map |y| <= y_half [d], > 0; default the box half width L_y / 2"}
+          z_max: {type: number, exclusiveMinimum: 0, description: "map z <= z_max [d], > 0; default the top of the highest grain over the rest states"}
+      statistics:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: "statistics of the maps (Fig. 7) and of the focal region (AUC)"
+        properties:
+          bins: {type: integer, minimum: 2, default: 60, description: "bins of the PDFs of Pi and dPi, >= 2"}
+          tail_quantile: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.9, description: "quantile of |dPi - mean| above which tails are fitted [1], in (0, 1)"}
+          phi_min: {type: number, minimum: 0, maximum: 1, default: 0.3, description: "cells kept: packing fraction >= phi_min in every rest state [1], in [0, 1]"}
+          focal_k: {type: number, exclusiveMinimum: 0, default: 2.0, description: "focal region: ellipsoid of k widths (1, 1, 2.5) d of the focused force [1], > 0"}
+      chains:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: "force chains of Fig. 6(a)"
+        properties:
+          x0: {type: number, default: 0.0, description: "plane x = x0 of the section [d] (0: the focal plane)"}
+          half_width: {type: number, minimum: 0, default: 0.5, description: "half thickness of the slab of contacts drawn [d], >= 0"}
+  fit:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: "two-state model (Sec. IV.B) fitted to the DEM's pulse outcomes, sigma_p = scale P_DEM^2"
+    properties:
+      scale: {type: number, exclusiveMinimum: 0, default: 1.0, description: "a in sigma_p = a P_DEM^2 [1], > 0 (fixed: not identifiable)"}
+      n_bins: {type: integer, minimum: 2, default: 400, description: "bins of the internal-stress grid of the likelihood, >= 2"}
+      level: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.95, description: "confidence level of the profile-likelihood intervals [1], in (0, 1)"}
+      profile: {type: boolean, default: true, description: "compute profile intervals (~20-60 s) or only Wald errors"}
+      seed: {type: integer, minimum: 0, default: 1, description: "seed of the fitted model's runs, >= 0"}
+      n_pulses: {type: integer, minimum: 1, default: 1000, description: "model pulses per amplitude of phi(P_DEM), >= 1"}
+      n_realizations: {type: integer, minimum: 1, default: 20, description: "model realizations per amplitude of phi(P_DEM), >= 1"}
+      n_P: {type: integer, minimum: 2, default: 41, description: "amplitudes of the model's phi curve (DEM range +- 10 %), >= 2"}
+      cycle_realizations: {type: integer, minimum: 1, default: 200, description: "model realizations of the DEM sweep, >= 1"}
+      start:
+        type: object
+        additionalProperties: false
+        required: [Sigma0, omega, beta_f, beta_j]
+        description: "start of the fit; default Sigma0 = (P_half)^2, omega = Sigma0 / 4, beta_f = 3 / omega, beta_j = 30 / omega"
+        properties:
+          Sigma0: {type: number, description: "mean internal stress [a m g]"}
+          omega: {type: number, exclusiveMinimum: 0, description: "width of P(Sigma) [a m g], > 0"}
+          beta_f: {type: number, minimum: 0, description: "beta_f [(a m g)-1], >= 0"}
+          beta_j: {type: number, minimum: 0, description: "beta_j [(a m g)-1], >= 0"}

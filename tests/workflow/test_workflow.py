@@ -16,7 +16,7 @@ import xarray as xr
 ROOT = Path(__file__).resolve().parents[2]
 SNAKEMAKE = str(Path(sys.executable).with_name("snakemake"))
 FIGURES = ["fig1b_profiles", "fig2_packing", "fig3_unjamming", "fig4_intermittency", "fig5_hysteresis",
-           "fig8_model", "fig_acoustic_forces"]
+           "fig6_chains", "fig7_stats", "fig8_model", "fig_acoustic_forces", "fig_model_study", "fig_model_fit"]
 NOTHING = "Nothing to be done (all requested files are present and up to date)."
 
 pytestmark = pytest.mark.slow

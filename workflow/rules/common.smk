@@ -99,7 +99,7 @@ def sweep_summary():
 
 
 FIGURES = ("fig1b_profiles", "fig2_packing", "fig3_unjamming", "fig4_intermittency", "fig5_hysteresis",
-           "fig8_model", "fig_acoustic_forces", "fig_model_study")
+           "fig6_chains", "fig7_stats", "fig8_model", "fig_acoustic_forces", "fig_model_study", "fig_model_fit")
 
 
 def figure_files():
@@ -107,7 +107,7 @@ def figure_files():
 
 
 def all_targets():
-    return packing_files() + figure_files()
+    return packing_files() + figure_files() + ["results/statistics/structure.nc"]
 
 
 def warmup_kernels():

@@ -25,3 +25,8 @@ sweep:
   P_DEM: [1.5, 3.0]
 model: {n_pulses: 200, n_realizations: 4, n_sigma: 21, cycle_realizations: 10}
 acoustics: {n_P: 11}
+stress:
+  regimes: {jammed: low, intermittent: high, fluidized: high}
+  maps: {spacing: 0.5, width: 1.0}
+  statistics: {bins: 20}
+fit: {n_bins: 200, profile: false, n_pulses: 200, n_realizations: 4, n_P: 11, cycle_realizations: 10}

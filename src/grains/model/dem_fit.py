@@ -1,0 +1,191 @@
+"""The two-state model (Sec. IV.B) fitted to the DEM's own jam/unjam sequences, and compared with them.
+
+Data: the ``unjammed`` sequences of the constant-amplitude series (Fig. 4(c)) and, if given, of the
+amplitude sweep (Fig. 5), each pulse at its own P_DEM, each sequence starting from a packing at rest
+(m_0 = 0). Stress: sigma_p = a P_DEM^2 = a F / (m g) (:func:`likelihood.sigma_p_from_dem`, scale a
+fixed, default 1), so Sigma0 and omega come out in grain weights [a m g] and beta_f, beta_j in
+[(a m g)-1]. Fit: joint maximum likelihood (:func:`likelihood.fit`) with profile-likelihood
+intervals (:func:`likelihood.profile_intervals`; a bound is NaN where log L does not fall by
+chi2_1(level) / 2 within 30 Wald steps, i.e. where the data do not bound the parameter).
+
+The fitted model is then run on the DEM's protocols: phi(P_DEM) over ``fit.n_pulses`` pulses per
+amplitude (stationary fraction) and the sweep's steps with its N pulses per step, averaged over
+realizations; the DEM's phi (binomial errors), its per-step phi and V / V_max sit alongside.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+import numpy as np
+import xarray as xr
+
+from grains import io
+from grains.analysis import fluidized
+from grains.errors import ConfigError
+from grains.io import plain
+from grains.model import likelihood, two_state
+
+DEFAULTS = {"scale": 1.0, "n_bins": 400, "level": 0.95, "profile": True, "seed": 1, "n_pulses": 1000,
+            "n_realizations": 20, "n_P": 41, "cycle_realizations": 200}
+STRESS = "m g"  # unit of sigma_p = a P_DEM^2 with a = 1
+
+
+def sequences(summaries, sweep_summary: xr.Dataset | None, scale: float = 1.0) -> likelihood.Sequences:
+    """Pack the unjammed sequences (constant-amplitude series, then the sweep) with sigma_p = a P_DEM^2."""
+    m_list = [s.unjammed.values for s in summaries]
+    s_list = [likelihood.sigma_p_from_dem(s.P_DEM.values, scale) for s in summaries]
+    if sweep_summary is not None:
+        m_list.append(sweep_summary.unjammed.values)
+        s_list.append(likelihood.sigma_p_from_dem(sweep_summary.P_DEM.values, scale))
+    return likelihood.pack(m_list, s_list, m0=0)
+
+
+def default_start(phi: xr.Dataset, scale: float = 1.0) -> two_state.TwoStateParams:
+    """Start of the fit from the DEM's phi: Sigma0 = a P_half^2 (the middle of the amplitudes when phi
+    never crosses 1/2), omega = Sigma0 / 4, and the paper's beta_f omega = 3, beta_j omega = 30."""
+    P_half = float(phi.P_half)
+    if not np.isfinite(P_half):
+        P_half = float(phi.P_DEM.mean())
+    Sigma0 = float(likelihood.sigma_p_from_dem(P_half, scale))
+    omega = 0.25 * Sigma0
+    return two_state.TwoStateParams(Sigma0=Sigma0, omega=omega, beta_f=3.0 / omega, beta_j=30.0 / omega)
+
+
+def _as_dict(summaries) -> dict:
+    if isinstance(summaries, Mapping):
+        return dict(summaries)
+    return {f"series{k}": s for k, s in enumerate(summaries)}
+
+
+def _parameter_vars(data, result, cfg) -> tuple[dict, dict]:
+    names = likelihood.NAMES
+    est = np.array([getattr(result.params, n) for n in names])
+    se = np.array([result.se[n] for n in names])
+    if cfg["profile"]:
+        ci = likelihood.profile_intervals(data, result, level=float(cfg["level"]))
+        lower, upper = ci.lower.values, ci.upper.values
+    else:
+        lower = upper = np.full(len(names), np.nan)
+    units_of = [STRESS, STRESS, f"({STRESS})-1", f"({STRESS})-1"]
+    level = float(cfg["level"])
+    data_vars = {
+        "estimate": ("parameter", est, plain("maximum-likelihood estimate of the model parameter")),
+        "lower": ("parameter", lower, plain(f"lower end of the {level:g} profile-likelihood interval")),
+        "upper": ("parameter", upper, plain(f"upper end of the {level:g} profile-likelihood interval")),
+        "se_wald": ("parameter", se, plain("Wald standard error from the observed information")),
+        "log_likelihood": ((), result.log_likelihood, plain("maximum log-likelihood of the DEM sequences")),
+        "n_observed": ((), int(data.m.size), plain("pulses fitted")),
+        "n_sequences": ((), int(data.m0.size), plain("sequences fitted (series and sweep)")),
+    }
+    coords = {"parameter": ("parameter", np.array(names), plain("two-state model parameter")),
+              "parameter_units": ("parameter", np.array(units_of),
+                                  plain("reduced unit of the parameter, sigma_p = a P_DEM^2 in a m g")),
+              "level": ((), level, plain("confidence level of the profile-likelihood intervals"))}
+    return data_vars, coords
+
+
+def _model_phi(params, P_dem_obs, cfg, rng) -> tuple[dict, dict, np.ndarray]:
+    lo, hi = float(np.min(P_dem_obs)), float(np.max(P_dem_obs))
+    pad = 0.1 * (hi - lo) if hi > lo else 0.1 * hi
+    P = np.linspace(max(lo - pad, 0.0), hi + pad, int(cfg["n_P"]))
+    sigma = likelihood.sigma_p_from_dem(P, float(cfg["scale"]))
+    phi = two_state.fluidized_fraction(sigma, int(cfg["n_pulses"]), params, rng, int(cfg["n_realizations"]))
+    d = ("P_model",)
+    data_vars = {
+        "phi_model": (d, phi.phi.values, plain("fitted model: fraction of pulses that unjam, phi")),
+        "phi_model_sd": (d, phi.phi_sd.values, plain("fitted model: sd of phi over realizations")),
+        "P_half_model": ((), two_state.crossing(P, phi.phi.values),
+                         plain("fitted model: P_DEM where phi crosses 1/2")),
+    }
+    coords = {"P_model": (d, P, plain("pulse amplitude P_DEM = sqrt(F / m g), model curve")),
+              "n_pulses_model": ((), int(cfg["n_pulses"]), plain("model pulses per amplitude")),
+              "n_realizations_model": ((), int(cfg["n_realizations"]), plain("model realizations per amplitude"))}
+    return data_vars, coords, P
+
+
+def _cycle_vars(params, sweep: xr.Dataset, cfg, rng) -> tuple[dict, dict]:
+    """The fitted model on the DEM sweep's steps: per-step phi, mean and sd over realizations."""
+    N = int(sweep.N)
+    P_step = sweep.P_DEM_step.values
+    sigma = likelihood.sigma_p_from_dem(np.repeat(P_step, N), float(cfg["scale"]))
+    n_real = int(cfg["cycle_realizations"])
+    m, _ = two_state.simulate(sigma, params, rng, n_real, m0=0)
+    phi_r = m.reshape(P_step.size, N, n_real).mean(axis=1)
+    d = ("step",)
+    data_vars = {
+        "phi_step_model": (d, phi_r.mean(axis=1), plain("fitted model: fraction of the N pulses of a step that "
+                                                        "unjam, mean over realizations")),
+        "phi_step_model_sd": (d, phi_r.std(axis=1), plain("fitted model: sd of the step fraction over "
+                                                          "realizations")),
+        "phi_step_dem": (d, sweep.phi_step.values, plain("DEM: fraction of the N pulses of a step that unjam")),
+        "V_norm_mean": (d, sweep.V_norm_mean.values, sweep.V_norm_mean.attrs),
+        "V_norm_sd": (d, sweep.V_norm_sd.values, sweep.V_norm_sd.attrs),
+    }
+    coords = {"step": ("step", sweep.step.values, sweep.step.attrs),
+              "P_DEM_step": (d, P_step, sweep.P_DEM_step.attrs),
+              "branch": (d, sweep.branch.values, sweep.branch.attrs),
+              "N": ((), N, plain("pulses per amplitude step, N")),
+              "cycle_realizations": ((), n_real, plain("model realizations of the sweep"))}
+    return data_vars, coords
+
+
+def fit_stage(summaries, sweep_summary: xr.Dataset | None, fit_cfg: dict) -> xr.Dataset:
+    """Fit the two-state model to the DEM's pulse outcomes and run it on the DEM's protocols.
+
+    Parameters
+    ----------
+    summaries : list (or {case: summary}) of constant-amplitude series summaries (unjammed, P_DEM per pulse).
+    sweep_summary : the sweep summary (with its steps, :func:`protocols.with_steps`), or None.
+    fit_cfg : ``scale`` a [1], ``n_bins`` of the likelihood grid, ``level`` of the intervals, ``profile``
+        (profile intervals or not: ~1 min), ``start`` {Sigma0, omega, beta_f, beta_j} in [a m g] and
+        [(a m g)-1] (default :func:`default_start`), ``seed``, ``n_pulses``, ``n_realizations``, ``n_P``
+        (the model's phi curve) and ``cycle_realizations``; defaults :data:`DEFAULTS`.
+
+    Returns one dataset: parameters with intervals (``parameter``), the DEM's phi with binomial errors
+    (``P_DEM``), the fitted model's phi (``P_model``) and, with a sweep, both cycles (``step``).
+    """
+    unknown = sorted(set(fit_cfg) - set(DEFAULTS) - {"start"})
+    if unknown:
+        raise ConfigError(f"fit: unknown keys {unknown}; allowed {sorted(DEFAULTS) + ['start']}")
+    cfg = {**DEFAULTS, **fit_cfg}
+    by_case = _as_dict(summaries)
+    if not by_case:
+        raise ConfigError("fit: no constant-amplitude series given")
+    phi = fluidized.fraction_against_amplitude(by_case)
+    data = sequences(list(by_case.values()), sweep_summary, float(cfg["scale"]))
+    start = two_state.TwoStateParams(**cfg["start"]) if "start" in cfg else default_start(phi, float(cfg["scale"]))
+    result = likelihood.fit(data, start, n_bins=int(cfg["n_bins"]))
+    data_vars, coords = _parameter_vars(data, result, cfg)
+
+    data_vars.update({
+        "phi_dem": ("P_DEM", phi.phi.values, plain("DEM: fraction of pulses that unjam, phi")),
+        "phi_dem_err": ("P_DEM", phi.phi_err.values, plain("DEM: binomial standard error of phi")),
+        "V_mean": ("P_DEM", phi.V_mean.values, phi.V_mean.attrs),
+        "n_pulses_dem": ("P_DEM", phi.n_pulses.values, plain("DEM: pulses of the series, N")),
+    })
+    coords.update({"P_DEM": ("P_DEM", phi.P_DEM.values, phi.P_DEM.attrs),
+                   "case": ("P_DEM", phi.case.values, plain("series case")),
+                   "P_half_dem": ((), float(phi.P_half), plain("DEM: P_DEM where phi crosses 1/2")),
+                   "scale": ((), float(cfg["scale"]), plain("scale a of sigma_p = a P_DEM^2"))})
+    rng = np.random.default_rng(int(cfg["seed"]))
+    P_obs = np.concatenate([phi.P_DEM.values] + ([sweep_summary.P_DEM.values] if sweep_summary is not None else []))
+    v, c, _ = _model_phi(result.params, P_obs, cfg, rng)
+    data_vars.update(v)
+    coords.update(c)
+    if sweep_summary is not None:
+        v, c = _cycle_vars(result.params, sweep_summary, cfg, rng)
+        data_vars.update(v)
+        coords.update(c)
+    out = xr.Dataset(data_vars, coords)
+    out.attrs.update(io.provenance({"fit": fit_cfg}, seed=int(cfg["seed"]),
+                                   title="Two-state model fitted to the DEM pulse outcomes",
+                                   extra={"start": {n: getattr(start, n) for n in likelihood.NAMES},
+                                          "distribution": start.distribution}))
+    return out
+
+
+def parameters(fit: xr.Dataset) -> two_state.TwoStateParams:
+    """The fitted parameters of a :func:`fit_stage` dataset."""
+    return two_state.TwoStateParams(**{n: float(fit.estimate.sel(parameter=n)) for n in likelihood.NAMES})
+
