@@ -80,3 +80,13 @@ def test_profile_intervals_of_the_fit_cover_the_truth(dem_like):
         lo, hi = float(row.lower), float(row.upper)
         assert (np.isnan(lo) or lo < getattr(TRUE, name)) and (np.isnan(hi) or getattr(TRUE, name) < hi), name
         assert np.isfinite(lo) or np.isfinite(hi), name
+
+
+def test_a_step_fit_is_flagged_as_not_identifiable():
+    """omega -> 0 with huge betas (what a 0-to-1 jump of the DEM's phi gives) is flagged; the
+    paper's parameters (omega/Sigma0 = 0.29, beta_j omega = 30) are not."""
+    from grains.model.dem_fit import identifiable_fit
+    from grains.model.two_state import PAPER, TwoStateParams
+
+    assert identifiable_fit(PAPER)
+    assert not identifiable_fit(TwoStateParams(Sigma0=25.0, omega=1e-10, beta_f=6e15, beta_j=1e3))

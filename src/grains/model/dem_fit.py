@@ -17,6 +17,8 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 
+import logging
+
 import numpy as np
 import xarray as xr
 
@@ -29,6 +31,9 @@ from grains.model import likelihood, two_state
 DEFAULTS = {"scale": 1.0, "n_bins": 400, "level": 0.95, "profile": True, "seed": 1, "n_pulses": 1000,
             "n_realizations": 20, "n_P": 41, "cycle_realizations": 200}
 STRESS = "m g"  # unit of sigma_p = a P_DEM^2 with a = 1
+
+
+LOG = logging.getLogger("grains")
 
 
 def sequences(summaries, sweep_summary: xr.Dataset | None, scale: float = 1.0) -> likelihood.Sequences:
@@ -157,6 +162,14 @@ def fit_stage(summaries, sweep_summary: xr.Dataset | None, fit_cfg: dict) -> xr.
     start = two_state.TwoStateParams(**cfg["start"]) if "start" in cfg else default_start(phi, float(cfg["scale"]))
     result = likelihood.fit(data, start, n_bins=int(cfg["n_bins"]))
     data_vars, coords = _parameter_vars(data, result, cfg)
+    identifiable = identifiable_fit(result.params)
+    if not identifiable:
+        LOG.warning("fit: the data do not identify the model (omega/Sigma0 = %.3g, beta_j omega = %.3g): the "
+                    "DEM's phi jumps from 0 to 1 between neighbouring amplitudes; the estimates are a step",
+                    result.params.omega / abs(result.params.Sigma0), result.params.beta_j * result.params.omega)
+    data_vars["identifiable"] = ((), np.int8(identifiable), {
+        **plain("the fit is identifiable: omega/Sigma0 >= 1e-3 and beta omega <= 1e4"),
+        "flag_values": np.array([0, 1], "i1"), "flag_meanings": "degenerate identifiable"})
 
     data_vars.update({
         "phi_dem": ("P_DEM", phi.phi.values, plain("DEM: fraction of pulses that unjam, phi")),
@@ -183,6 +196,14 @@ def fit_stage(summaries, sweep_summary: xr.Dataset | None, fit_cfg: dict) -> xr.
                                    extra={"start": {n: getattr(start, n) for n in likelihood.NAMES},
                                           "distribution": start.distribution}))
     return out
+
+
+def identifiable_fit(params: two_state.TwoStateParams) -> bool:
+    """Whether a fit is more than a step: P(Sigma) keeps a width (omega/|Sigma0| >= 1e-3) and the
+    activation stays finite on that width (beta_f omega, beta_j omega <= 1e4). A DEM phi that jumps
+    from 0 to 1 between neighbouring amplitudes drives omega to 0 and the betas to infinity."""
+    width = params.omega / max(abs(params.Sigma0), 1e-300)
+    return bool(width >= 1e-3 and params.beta_f * params.omega <= 1e4 and params.beta_j * params.omega <= 1e4)
 
 
 def parameters(fit: xr.Dataset) -> two_state.TwoStateParams:
