@@ -113,10 +113,22 @@ def test_real_series_maps_hold_the_grain_moments(real_series):
 
 def test_real_series_structure_observables_and_chains(real_series):
     """Focal-region observables are physical (Z in [2, 8] grain-grain contacts, Pi > 0, A in [0, 1],
-    theta in [0, 90]); an AUC is NaN or in [0, 1]; the chains are those of force_chains on the last state."""
+    theta in [0, 90], f_cv > 0); an AUC is NaN or in [0, 1]; the force PDFs integrate to 1 up to the
+    forces beyond 6 <f_n> (at most 2 %); the contacts stored for the last rest state are those of the
+    restart file, force for force; the chains are those of force_chains on the last state."""
     summary, rest, last = real_series
     st = series.structure_stage(rest, summary)
-    assert st.sizes["pulse"] == 6 and st.observable.values.tolist() == ["Z", "Pi", "A", "theta"]
+    assert st.sizes["pulse"] == 6 and st.observable.values.tolist() == ["Z", "Pi", "A", "theta", "f_cv"]
+    assert (st.f_cv > 0).all()
+    width = np.diff(series.FORCE_BINS)
+    for pdf in st.force_pdf.values:
+        if np.all(np.isfinite(pdf)):
+            assert 0.98 <= np.sum(pdf * width) <= 1.0 + 1e-12
+    i, j, f_n = series.rest_contacts(rest, rest.sizes["pulse"] - 1)
+    final = GrainState.from_dataset(last)
+    np.testing.assert_array_equal(i, final.contact_i)
+    np.testing.assert_array_equal(j, final.contact_j)
+    np.testing.assert_array_equal(f_n, force_chains.normal_forces(final))
     assert ((st.Z > 2) & (st.Z < 8)).all() and (st.Pi > 0).all() and (st.n_focal > 10).all()
     assert ((st.A >= 0) & (st.A <= 1)).all() and ((st.theta >= 0) & (st.theta <= 90)).all()
     auc = st.AUC.values

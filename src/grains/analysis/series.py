@@ -29,6 +29,7 @@ from grains.analysis import maps, principal, structure
 from grains.analysis.coarse_grain import Grid
 from grains.analysis.force_chains import chains_dataset
 from grains.analysis.increments import outcome_between
+from grains.analysis.pdf import centres, density
 from grains.dem.params import DEMParams
 from grains.dem.state import GrainState
 from grains.io import plain, reduced
@@ -140,12 +141,21 @@ def force_chains_stage(last: xr.Dataset, dem: dict, chains_cfg: dict | None = No
     return out
 
 
-STRUCTURE = {  # name: (long_name, reduced units); per-grain data of the rest file only
+STRUCTURE = {  # name: (long_name, reduced units), from the per-grain data and contacts of the rest file
     "Z": ("mean grain-grain contact number of the focal grains (walls left out)", "1"),
     "Pi": structure.OBSERVABLES["Pi"],
     "A": structure.OBSERVABLES["A"],
     "theta": structure.OBSERVABLES["theta"],
+    "f_cv": ("coefficient of variation of the normal forces of the contacts of the focal grains", "1"),
 }
+FORCE_BINS = np.linspace(0.0, 6.0, 31)   # f_n / <f_n> of one rest state  [1]
+
+
+def rest_contacts(rest: xr.Dataset, p: int):
+    """Contacts (i, j) and normal forces f_n [m g] of rest state number p (0-based) of a rest file."""
+    end = int(np.sum(rest.n_contacts.values[: p + 1]))
+    c = slice(end - int(rest.n_contacts.values[p]), end)
+    return rest.rest_contact_i.values[c], rest.rest_contact_j.values[c], rest.rest_f_n.values[c]
 
 
 def structure_stage(rest: xr.Dataset, summary: xr.Dataset, structure_cfg: dict | None = None) -> xr.Dataset:
@@ -153,7 +163,8 @@ def structure_stage(rest: xr.Dataset, summary: xr.Dataset, structure_cfg: dict |
 
     Per rest state, over the focal grains (:func:`structure.focal_mask`, k = ``focal_k``, default 2):
     Z, Pi, A, theta of :data:`STRUCTURE`, and their ROC AUC (with Hanley-McNeil se) for the outcome
-    unjammed[n_p + 1]. Left out, for want of per-state contact lists: f_cv and the force histogram.
+    unjammed[n_p + 1]; and the histogram of f_n / <f_n> over the focal contacts of the rest states
+    before an unjamming and before a jammed pulse (the force histograms the paper compared).
     """
     k = float((structure_cfg or {}).get("focal_k", STATISTICS_DEFAULTS["focal_k"]))
     x, stress, unjammed, P_DEM = _rest_arrays(rest, summary)
@@ -161,6 +172,7 @@ def structure_stage(rest: xr.Dataset, summary: xr.Dataset, structure_cfg: dict |
     radius, Z = rest.radius.values, rest.Z.transpose("pulse", "grain").values
     values = {name: np.empty(x.shape[0]) for name in STRUCTURE}
     n_focal = np.empty(x.shape[0], np.int64)
+    forces = []
     for p in range(x.shape[0]):
         mask = structure.focal_mask(x[p], k=k)
         n_focal[p] = mask.sum()
@@ -169,7 +181,20 @@ def structure_stage(rest: xr.Dataset, summary: xr.Dataset, structure_cfg: dict |
         values["Pi"][p] = np.trace(t)
         values["A"][p] = principal.anisotropy(t)
         values["theta"][p] = principal.angle_to_vertical(t)
-    data, coords = maps._auc_vars({name: v[:-1] for name, v in values.items()}, outcome_between(unjammed))
+        i, j, f_n = rest_contacts(rest, p)
+        f = f_n[(mask[i] | mask[j]) & (f_n > 0)]
+        values["f_cv"][p] = f.std(ddof=1) / f.mean() if f.size > 1 else np.nan
+        forces.append(f / f.mean() if f.size else f)
+    outcome_next = outcome_between(unjammed)
+    data, coords = maps._auc_vars({name: v[:-1] for name, v in values.items()}, outcome_next)
+    pdf = [density(np.concatenate([forces[p] for p in range(len(outcome_next)) if outcome_next[p] == o] or
+                                  [np.zeros(0)]), FORCE_BINS) for o in (0, 1)]
+    data["force_pdf"] = (("next_outcome", "force_bin"), np.array(pdf),
+                         plain("PDF of f_n / <f_n> over the focal contacts of the rest states before a pulse"))
+    coords["next_outcome"] = ("next_outcome", np.array([0, 1], "i1"),
+                              {**plain("outcome of the next pulse"), "flag_values": np.array([0, 1], "i1"),
+                               "flag_meanings": "jammed unjammed"})
+    coords["force_bin"] = ("force_bin", centres(FORCE_BINS), plain("normal force over its mean, f_n / <f_n>"))
     for name, (long_name, scale) in STRUCTURE.items():
         attrs = plain(long_name, "degree") if scale == "degree" else reduced(long_name, scale)
         data[name] = ("pulse", values[name], attrs)

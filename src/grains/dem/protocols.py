@@ -31,6 +31,7 @@ import xarray as xr
 
 from grains import io, units
 from grains.analysis import fluidized
+from grains.analysis.force_chains import normal_forces
 from grains.analysis.stress import coordination, grain_stress
 from grains.dem.integrate import Simulation
 from grains.dem.params import DEMParams, RestCriterion
@@ -43,6 +44,7 @@ LOG = logging.getLogger("grains")
 VOIGT = ((0, 0), (1, 1), (2, 2), (1, 2), (0, 2), (0, 1))
 VOIGT_NAMES = ("xx", "yy", "zz", "yz", "xz", "xy")
 CHECKPOINT = "checkpoint.nc"
+CONTACT = "rest_contact"   # contacts of all rest states, pulse after pulse (n_contacts per pulse)
 
 
 @dataclass(frozen=True)
@@ -148,11 +150,13 @@ def run_pulse(sim: Simulation, P_DEM: float, proto: PulseProtocol, field: fluidi
 
 def rest_observables(state: GrainState, params: DEMParams) -> dict:
     """What the analyses need of a rest state: positions, velocities, the 6 components of the
-    symmetrized per-grain stress (Voigt order xx yy zz yz xz xy) and the coordination number."""
+    symmetrized per-grain stress (Voigt order xx yy zz yz xz xy), the coordination number, and the
+    grain-grain contacts with their normal forces (force histograms, Sec. IV.A)."""
     s = grain_stress(state, params.box.lower, params.box.upper)
     s = 0.5 * (s + np.swapaxes(s, 1, 2))
     return {"x": state.x.copy(), "v": state.v.copy(), "stress": np.stack([s[:, a, b] for a, b in VOIGT], axis=1),
-            "Z": coordination(state).astype(np.int32)}
+            "Z": coordination(state).astype(np.int32), "contact_i": state.contact_i.astype(np.int32),
+            "contact_j": state.contact_j.astype(np.int32), "f_n": normal_forces(state)}
 
 
 # ------------------------------------------------------------------------------------------ single pulse
@@ -241,8 +245,10 @@ def pulse_series(packing: xr.Dataset, dem: dict, pulses: dict, P_DEM, threads: i
         if after_pulse is not None:
             after_pulse(k + 1)
     rec = _records_dataset(records, P_DEM, V_tot)
-    summary = rec[[v for v in rec.data_vars if "grain" not in rec[v].dims]]
-    rest = rec[[v for v in rec.data_vars if "grain" in rec[v].dims]]
+    per_state = {"grain", CONTACT}
+    in_rest = [v for v in rec.data_vars if per_state & set(rec[v].dims) or v == "n_contacts"]
+    summary = rec[[v for v in rec.data_vars if v not in in_rest]]
+    rest = rec[in_rest]
     rest["x_initial"] = (("grain", "component"), x_initial, reduced("grain centre before the first pulse",
                                                                     units.LENGTH))
     rest["radius"] = ("grain", start.radius, reduced("grain radius", units.LENGTH))
@@ -255,7 +261,9 @@ def pulse_series(packing: xr.Dataset, dem: dict, pulses: dict, P_DEM, threads: i
 
 def _records_dataset(records: list[dict], P_DEM: np.ndarray, V_tot: float) -> xr.Dataset:
     k = len(records)
-    col = {key: np.array([r[key] for r in records]) for key in records[0]}
+    ragged = ("contact_i", "contact_j", "f_n")
+    col = {key: np.array([r[key] for r in records]) for key in records[0] if key not in ragged}
+    contacts = {key: np.concatenate([r[key] for r in records]) for key in ragged}
     n_grains = col["x"].shape[1]
     return xr.Dataset(
         {
@@ -274,6 +282,12 @@ def _records_dataset(records: list[dict], P_DEM: np.ndarray, V_tot: float) -> xr
                        reduced("per-grain Love-Weber stress at rest, compression positive, symmetrized",
                                units.STRESS)),
             "Z": (("pulse", "grain"), col["Z"], plain("grain-grain contacts of the grain at rest")),
+            "n_contacts": ("pulse", np.array([len(r["f_n"]) for r in records], np.int64),
+                           plain(f"grain-grain contacts of the rest state, consecutive along {CONTACT}")),
+            "rest_contact_i": (CONTACT, contacts["contact_i"], plain("first grain of the contact (i < j)")),
+            "rest_contact_j": (CONTACT, contacts["contact_j"], plain("second grain of the contact")),
+            "rest_f_n": (CONTACT, contacts["f_n"], reduced("normal contact force at rest, > 0 in compression",
+                                                            units.FORCE)),
         },
         coords={
             "pulse": ("pulse", np.arange(1, k + 1), plain("pulse number n_p")),
@@ -288,12 +302,16 @@ def _records_dataset(records: list[dict], P_DEM: np.ndarray, V_tot: float) -> xr
 
 def _records_from(ds: xr.Dataset) -> list[dict]:
     V_tot = float(ds["V_tot"])
+    ends = np.cumsum(ds.n_contacts.values)
     out = []
     for k in range(ds.sizes["pulse"]):
         p = ds.isel(pulse=k)
+        c = slice(int(ends[k] - ds.n_contacts.values[k]), int(ends[k]))
         out.append({"V": float(p.V) * V_tot, "V_f_max": float(p.V_f_max) * V_tot, "n_moved": int(p.n_moved),
                     "unjammed": bool(p.unjammed), "off_time": float(p.off_time), "t": float(p.t_rest),
-                    "x": p.x_rest.values, "v": p.v_rest.values, "stress": p.stress.values, "Z": p.Z.values})
+                    "x": p.x_rest.values, "v": p.v_rest.values, "stress": p.stress.values, "Z": p.Z.values,
+                    "contact_i": ds.rest_contact_i.values[c], "contact_j": ds.rest_contact_j.values[c],
+                    "f_n": ds.rest_f_n.values[c]})
     return out
 
 
