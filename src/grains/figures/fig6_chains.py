@@ -41,7 +41,9 @@ def draw_pressure(ax, mean):
 
 
 def build(chains, mean):
-    fig, (ax_a, ax_b) = style.figure(width="column", cols=2, aspect=2.4)
+    # two equal-aspect maps side by side: the height follows the map's z/y extent
+    ratio = float(np.ptp(mean.z.values) / max(np.ptp(mean.y.values), 1e-9))
+    fig, (ax_a, ax_b) = style.figure(width="column", cols=2, aspect=1.15 * ratio + 0.3)
     draw_chains(ax_a, chains)
     draw_pressure(ax_b, mean)
     ax_a.set_xlim(ax_b.get_xlim())                                 # the same (y, z) window
