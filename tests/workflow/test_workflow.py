@@ -77,8 +77,11 @@ def test_tiny_run_makes_every_figure_and_cf_datasets(tiny):
             assert (tiny / "results" / "figures" / f"{name}.{ext}").stat().st_size > 1000
     for path in (tiny / "results").rglob("*.nc"):
         ds = xr.open_dataset(path, decode_times=False)
+        # CF 7.1: a cell-bounds variable inherits the units of the variable naming it in "bounds"
+        inherited = {v.attrs["bounds"]: v.attrs.get("units") for v in ds.variables.values() if "bounds" in v.attrs}
         for name, var in ds.variables.items():
-            assert {"units", "long_name"} <= set(var.attrs), f"{path.name}:{name}"
+            units = var.attrs.get("units", inherited.get(name))
+            assert units is not None and "long_name" in var.attrs, f"{path.name}:{name}"
         assert "grains_source_hash" in ds.attrs and "package_versions" in ds.attrs, path.name
         ds.close()
     assert not any((tiny / "results" / "checkpoints").rglob("*.nc"))  # removed on success
@@ -109,14 +112,17 @@ def test_a_changed_parameter_reruns_its_stage_and_downstream_only(tiny):
         jobs = planned(snakemake(tiny, "-n"))
     finally:
         config.write_text(original)
-    assert jobs == {"run_amplitude_sweep": 1, "plot_fig5_hysteresis": 1, "all": 1}
+    assert jobs == {"run_amplitude_sweep": 1, "plot_fig5_hysteresis": 1, "fit_model_to_dem": 1,
+                    "plot_fig_model_fit": 1, "all": 1}
 
 
 @pytest.mark.parametrize("module, expected", [
     ("figures/fig5_hysteresis.py", {"plot_fig5_hysteresis": 1, "all": 1}),
     ("dem/protocols.py", {"run_single_pulse": 2, "run_pulse_series": 2, "run_amplitude_sweep": 1, "make_phi": 1,
                           "plot_fig3_unjamming": 1, "plot_fig4_intermittency": 1, "plot_fig5_hysteresis": 1,
-                          "all": 1}),
+                          "make_stress_maps": 2, "make_map_statistics": 1, "make_mean_map": 1,
+                          "make_force_chains": 1, "make_structure_auc": 1, "plot_fig6_chains": 1,
+                          "plot_fig7_stats": 1, "fit_model_to_dem": 1, "plot_fig_model_fit": 1, "all": 1}),
 ])
 def test_a_changed_module_reruns_the_rules_that_execute_it(tiny, module, expected):
     path = tiny / "src" / "grains" / module

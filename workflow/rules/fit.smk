@@ -24,16 +24,16 @@ rule fit_model_to_dem:
         "../scripts/fit_model_to_dem.py"
 
 
-rule plot_model_fit:
+rule plot_fig_model_fit:
     input:
         "results/model/dem_fit.nc",
     output:
         pdf=report("results/figures/fig_model_fit.pdf", caption="../report/fig_model_fit.rst", category="model"),
         png="results/figures/fig_model_fit.png",
     log:
-        "results/logs/plot_model_fit/fig.log",
+        "results/logs/plot_fig_model_fit/fig.log",
     benchmark:
-        "results/benchmarks/plot_model_fit/fig.tsv"
+        "results/benchmarks/plot_fig_model_fit/fig.tsv"
     threads: 1
     resources:
         mem_mb=500,
@@ -41,4 +41,4 @@ rule plot_model_fit:
     params:
         code=code("figures/fig_model_fit.py", *FIGURE),
     script:
-        "../scripts/plot_model_fit.py"
+        "../scripts/plot_fig_model_fit.py"
