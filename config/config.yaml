@@ -1,9 +1,10 @@
-# Default configuration: what `snakemake --cores 2` runs; the whole DAG (23 jobs) took 407 s on this
-# 2-core machine. A reduced scene of the paper (Sec. II.D), chosen from measurements (README: "Scale"):
+# Default configuration: what `snakemake --cores 2` runs; the whole DAG (38 jobs) took 8 min 8 s on this
+# 2-core machine (idle, numba cache warm). A reduced scene of the paper (Sec. II.D), chosen from measurements (README: "Scale"):
 # 1,000 grains in a 6 x 12 x 24 box (a pile about 13 d high instead of ~33 d), the paper's contact law,
 # time step and focal spot, T_on = 2 instead of ~10. The regimes sit at lower amplitudes than the
-# paper's 4.4 / 9.5 / 11: measured on this scene (20 pulses each), phi = 0 up to P_DEM = 5.5, 0.45 at
-# 6.0 (intermittent), 1 from 6.5 on.
+# paper's 4.4 / 9.5 / 11: measured on this scene (20 pulses each), phi = 0 up to P_DEM = 5.5, 0.40 at
+# 5.75, 0.45 at 6.0 (intermittent), 0.95 at 6.25, 1 from 6.5 on; the three intermittent amplitudes make
+# the model fit to the DEM identifiable.
 # Reduced units: lengths in d, masses in m, time in sqrt(d/g), forces in m g. Every key is checked
 # against src/grains/config.schema.yaml; floats carry a dot (1.0e+4) so YAML reads them as numbers.
 dem:
@@ -32,7 +33,7 @@ single:
   cases: {weak: 3.0, near: 5.5, strong: 7.0}
 series:
   n_pulses: 20
-  cases: {s45: 4.5, s50: 5.0, s55: 5.5, s60: 6.0, s65: 6.5, s70: 7.0}
+  cases: {s45: 4.5, s50: 5.0, s55: 5.5, s575: 5.75, s60: 6.0, s625: 6.25, s65: 6.5, s70: 7.0}
   intermittent: s60
 sweep:
   n_per_step: 5
