@@ -15,7 +15,8 @@ grains_config.validate(config)
 ENGINE = tuple(
     f"dem/{p.name}" for p in sorted((PACKAGE_DIR / "dem").glob("*.py")) if p.name != "protocols.py"
 )
-PULSES = (*ENGINE, "dem/protocols.py", "analysis/fluidized.py", "analysis/stress.py", "io.py")
+PULSES = (*ENGINE, "dem/protocols.py", "analysis/fluidized.py", "analysis/stress.py", "analysis/force_chains.py",
+          "io.py")
 FIGURE = ("figures/style.py", "io.py")
 
 
