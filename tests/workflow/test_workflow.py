@@ -60,7 +60,7 @@ def tiny(tmp_path_factory):
 
 
 @pytest.mark.parametrize("config, expected", [
-    ("config/config.yaml", {"run_pulse_series": 6, "run_single_pulse": 3, "run_amplitude_sweep": 1}),
+    ("config/config.yaml", {"run_pulse_series": 8, "run_single_pulse": 3, "run_amplitude_sweep": 1}),
     ("config/paper.yaml", {"run_pulse_series": 6, "run_single_pulse": 3, "run_amplitude_sweep": 1}),
 ])
 def test_dry_run_builds_the_whole_dag(tmp_path, config, expected):
