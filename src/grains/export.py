@@ -51,7 +51,7 @@ def box_of(ds: xr.Dataset):
 
 def to_xyz(g: dict, box=None) -> str:
     n = len(g["radius"])
-    header = [f"Properties=species:S:1:pos:R:3:radius:R:1:velo:R:3:coordination:I:1", f"Time={g['t']:.17g}"]
+    header = ["Properties=species:S:1:pos:R:3:radius:R:1:velo:R:3:coordination:I:1", f"Time={g['t']:.17g}"]
     if box is not None:
         L_x, L_y, L_z = box
         header.insert(0, f'Lattice="{L_x:g} 0 0 0 {L_y:g} 0 0 0 {L_z:g}" Origin="{-L_x / 2:g} {-L_y / 2:g} 0" '

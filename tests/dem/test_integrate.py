@@ -5,7 +5,6 @@ import pytest
 
 from grains import io
 from grains.dem.integrate import Simulation
-from grains.dem.params import BoxParams, ContactParams, DEMParams, GrainParams
 from grains.dem.state import GrainState
 
 from .scenes import scene
