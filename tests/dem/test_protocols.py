@@ -71,5 +71,6 @@ def test_killed_series_resumes_bit_identical(packing, tmp_path):
     resumed = protocols.pulse_series(packing, DEM, PULSES, P, threads=1, checkpoint_dir=ck, after_pulse=done.append)
     assert done == [3]  # only the last pulse ran again
     for a, b in zip(ref, resumed):
+        a.attrs.pop("cost", None), b.attrs.pop("cost", None)  # wall and CPU seconds differ by nature
         xr.testing.assert_identical(a, b)
     assert not ck.exists()

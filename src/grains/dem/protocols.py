@@ -205,7 +205,9 @@ def pulse_series(packing: xr.Dataset, dem: dict, pulses: dict, P_DEM, threads: i
                  checkpoint_dir=None, after_pulse=None) -> tuple[xr.Dataset, xr.Dataset, xr.Dataset]:
     """Pulses of amplitudes P_DEM (one per pulse) from a packing at rest.
 
-    Returns (summary, rest, last): per-pulse scalars (V, unjammed, ...); per-pulse rest states
+    Returns (summary, rest, last): per-pulse scalars (V, unjammed, ...), with the cost of the pulses
+    run by this call (grain-steps, steps, rebuilds, wall and CPU seconds) in ``summary.attrs["cost"]``;
+    per-pulse rest states
     (positions, velocities, stress, coordination); the full restart state after the last pulse.
     ``checkpoint_dir``: where the resumable checkpoint lives (created, resumed from, removed at the end).
     ``after_pulse(k)`` is called after pulse k is checkpointed (tests use it to interrupt a run).
@@ -227,10 +229,12 @@ def pulse_series(packing: xr.Dataset, dem: dict, pulses: dict, P_DEM, threads: i
         LOG.info("resuming from %s after pulse %d of %d (t = %.2f)", ck, len(records), n, state.t)
     V_tot = float(np.sum(fluidized.grain_volume(start.radius)))
     wall0, done0 = time.perf_counter(), len(records)
+    cost = {"grain_steps": 0, "steps": 0, "rebuilds": 0, "wall_s": 0.0, "cpu_s": 0.0}
     for k in range(len(records), n):
         sim = Simulation(params, state, threads=threads)
         out = run_pulse(sim, P_DEM[k], proto)
         state = sim.state()
+        cost = {key: cost[key] + sim.cost[key] for key in cost}
         records.append({**{key: out[key] for key in ("V", "V_f_max", "n_moved", "unjammed", "off_time")},
                         "t": sim.t, **rest_observables(state, params)})
         if ck is not None:
@@ -248,6 +252,7 @@ def pulse_series(packing: xr.Dataset, dem: dict, pulses: dict, P_DEM, threads: i
     per_state = {"grain", CONTACT}
     in_rest = [v for v in rec.data_vars if per_state & set(rec[v].dims) or v == "n_contacts"]
     summary = rec[[v for v in rec.data_vars if v not in in_rest]]
+    summary.attrs["cost"] = io.canonical_json({**cost, "pulses_run": n - done0, "threads": threads})
     rest = rec[in_rest]
     rest["x_initial"] = (("grain", "component"), x_initial, reduced("grain centre before the first pulse",
                                                                     units.LENGTH))
