@@ -25,6 +25,7 @@ include: "workflow/rules/model.smk"
 include: "workflow/rules/fit.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/view.smk"
+include: "workflow/rules/tradeoff.smk"
 
 
 onstart:

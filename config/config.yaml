@@ -47,3 +47,25 @@ stress:
   chains: {x0: 0.0, half_width: 0.5}
 fit: {scale: 1.0, n_bins: 400, level: 0.95, profile: true, seed: 1, n_pulses: 1000, n_realizations: 20,
       n_P: 41, cycle_realizations: 200}
+# Speed against accuracy (README "Speed against accuracy"), off the default target:
+# `snakemake --cores 2 tradeoff`. One knob at a time around this config; each knob's errors are measured
+# against its `reference` (the converged end of the range; the closed form for e and t_c).
+tradeoff:
+  seed: 1
+  open_dt_fraction: 0.3
+  knobs:
+    dt: {values: [1.25e-4, 2.5e-4, 1.0e-3, 2.0e-3, 4.0e-3], reference: 1.25e-4}
+    k_n: {values: [1.0e+3, 3.0e+3, 3.0e+4, 1.0e+5], reference: 1.0e+5}     # dt scaled as k_n^-1/2
+    n: {values: [500, 2000], reference: 2000}                             # column height, L_z scaled
+    L_x: {values: [4.0, 8.0], reference: 8.0}                              # L_y = 2 L_x, height kept
+    skin: {values: [0.05, 0.1, 0.4, 0.8], reference: 0.2}
+    rest: {values: [3.0e-2, 5.0e-3, 2.5e-3], reference: 2.5e-3}
+    T_on: {values: [1.0, 4.0], reference: 4.0}
+    pulse_rest: {values: [1.0e-1, 2.0e-2], reference: 2.0e-2}
+  pulses:
+    knobs: [dt, n, L_x, T_on, pulse_rest]
+    amplitudes: {a500: 5.0, a575: 5.75, a650: 6.5, a725: 7.25, a800: 8.0}
+    n_pulses: 5
+    stats: a575
+    level: 0.95
+    N: [2, 5, 10, 20]

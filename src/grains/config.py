@@ -62,7 +62,37 @@ def validate(config: dict) -> dict:
     acoustics = config["acoustics"]
     _check(acoustics["P_max"] > acoustics["P_min"], "acoustics.P_max", acoustics["P_max"],
            f"> acoustics.P_min = {acoustics['P_min']}")
+    if "tradeoff" in config:
+        _check_tradeoff(config)
     return config
+
+
+def _check_tradeoff(config: dict) -> None:
+    """Every setting of the speed/accuracy study must be a valid configuration, before any run."""
+    from grains.dem.params import DEMParams, RestCriterion
+    from grains.dem.protocols import PulseProtocol, protocol_section
+    from grains.tradeoff import knobs, study
+
+    tradeoff = config["tradeoff"]
+    amplitudes = tradeoff["pulses"]["amplitudes"]
+    _check(tradeoff["pulses"]["stats"] in amplitudes, "tradeoff.pulses.stats", tradeoff["pulses"]["stats"],
+           f"one of tradeoff.pulses.amplitudes = {sorted(amplitudes)}")
+    for knob in tradeoff["pulses"]["knobs"]:
+        _check(knob in tradeoff["knobs"], "tradeoff.pulses.knobs", knob,
+               f"one of tradeoff.knobs = {sorted(tradeoff['knobs'])}")
+    for knob in tradeoff["knobs"]:
+        try:
+            knobs.reference_setting(tradeoff, knob, config)
+        except ValueError as err:
+            raise ConfigError(f"config {err}") from None
+    for name in knobs.settings(tradeoff):
+        cfg = study.setting_config(config, name)
+        try:
+            dem = DEMParams.from_dict(cfg["dem"])
+            RestCriterion(**cfg["packing"]["rest"])
+            PulseProtocol.from_dict(protocol_section(cfg["pulses"])).frame_steps(dem.numerics.dt)
+        except ConfigError as err:
+            raise ConfigError(f"config tradeoff setting {name} {knobs.settings(tradeoff)[name]}: {err}") from None
 
 
 def _check(ok: bool, name: str, value, allowed: str) -> None:

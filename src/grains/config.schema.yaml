@@ -285,3 +285,56 @@ properties:
           omega: {type: number, exclusiveMinimum: 0, description: "width of P(Sigma) [a m g], > 0"}
           beta_f: {type: number, minimum: 0, description: "beta_f [(a m g)-1], >= 0"}
           beta_j: {type: number, minimum: 0, description: "beta_j [(a m g)-1], >= 0"}
+  tradeoff:
+    type: object
+    additionalProperties: false
+    description: "speed against accuracy (README): one knob at a time around this config; run with the target `tradeoff`"
+    required: [knobs, pulses]
+    properties:
+      seed: {type: integer, minimum: 0, default: 1, description: "seed of the study's packings, >= 0"}
+      open_dt_fraction:
+        type: number
+        exclusiveMinimum: 0
+        maximum: 0.3
+        default: 0.3
+        description: "max_dt_fraction the dt knob may use, in (0, 0.3], so that steps up to near the stability limit are measured"
+      knobs:
+        type: object
+        additionalProperties: false
+        minProperties: 1
+        description: "knob: {values, reference}; knobs dt, k_n, n, L_x, skin, rest, T_on, pulse_rest (src/grains/tradeoff/knobs.py)"
+        patternProperties:
+          "^(dt|k_n|n|L_x|skin|rest|T_on|pulse_rest)$":
+            type: object
+            additionalProperties: false
+            required: [values, reference]
+            properties:
+              values: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0},
+                       description: "values of the knob, > 0, in its unit"}
+              reference: {type: number, exclusiveMinimum: 0,
+                          description: "the converged value errors are measured against: one of values or the config's own"}
+      pulses:
+        type: object
+        additionalProperties: false
+        required: [amplitudes, stats]
+        properties:
+          knobs:
+            type: array
+            default: []
+            items: {enum: [dt, k_n, n, L_x, skin, rest, T_on, pulse_rest]}
+            description: "knobs whose settings also run pulse series (each must be in tradeoff.knobs)"
+          amplitudes:
+            type: object
+            minProperties: 2
+            propertyNames: {pattern: "^[A-Za-z0-9_-]+$"}
+            additionalProperties: {type: number, minimum: 0}
+            description: "name: P_DEM >= 0, the amplitudes of the phi(P) curve of every setting"
+          n_pulses: {type: integer, minimum: 2, default: 5, description: "pulses per amplitude and setting, >= 2"}
+          stats: {type: string, description: "amplitude name where <C> and dPi are measured"}
+          level: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.95,
+                  description: "confidence level of the P_half interval, in (0, 1)"}
+          N:
+            type: array
+            default: [2, 5, 10, 20]
+            items: {type: integer, minimum: 1}
+            description: "pulses per amplitude N of the statistical knob, measured on the main series"

@@ -30,3 +30,14 @@ stress:
   maps: {spacing: 0.5, width: 1.0}
   statistics: {bins: 20}
 fit: {n_bins: 200, profile: false, n_pulses: 200, n_realizations: 4, n_P: 11, cycle_realizations: 10}
+tradeoff:
+  knobs:
+    dt: {values: [2.5e-4], reference: 2.5e-4}
+    skin: {values: [0.4], reference: 0.2}
+    T_on: {values: [1.0], reference: 1.0}
+  pulses:
+    knobs: [dt, T_on]
+    amplitudes: {low: 1.5, high: 3.0}
+    n_pulses: 2
+    stats: high
+    N: [1, 2, 3]

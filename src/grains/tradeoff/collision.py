@@ -1,0 +1,64 @@
+"""A binary head-on collision as the engine integrates it, against the closed form of the damped
+linear spring (README "Speed against accuracy"; issue tests 2 and the collision knobs).
+
+Two grains of diameter D (mass D^3 [m], m_eff = D^3 / 2) approach at relative speed u [sqrt(g d)]
+with no gravity and no friction. The closed form: restitution e, contact duration
+t_c = pi / sqrt(k_n / m_eff - (eta_n / 2 m_eff)^2) [sqrt(d/g)] (:meth:`ContactParams.collision_time`).
+The measured contact duration interpolates the overlap's sign changes linearly between steps, so it
+resolves t_c better than one dt.
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+from grains.dem.integrate import Simulation
+from grains.dem.params import BoxParams, ContactParams, DEMParams, GrainParams, NumericsParams
+from grains.dem.state import GrainState
+
+
+def head_on(contact: ContactParams, dt: float, D: float = 1.0, speed: float = 1.0,
+            max_dt_fraction: float = 0.3) -> dict:
+    """Measured restitution, contact time and largest overlap of a head-on collision of two grains
+    of diameter D [d] at relative speed ``speed`` [sqrt(g d)] with time step dt [sqrt(d/g)].
+
+    Returns {"e", "t_c", "max_overlap" [fraction of the radius], "steps", "cpu_s"} and the closed
+    forms {"e_exact", "t_c_exact"}.
+    """
+    r = 0.5 * D
+    gap = 0.05 * D                                   # the grains start this far apart
+    grains = GrainParams(n=2, d_sd=0.0, d_min=min(D, 1.0), d_max=max(D, 1.0))
+    params = DEMParams(contact=contact, grains=grains, box=BoxParams(8.0 * D + 4.0, 4.0 * D, 4.0 * D),
+                       numerics=NumericsParams(dt=dt, gravity=0.0, max_dt_fraction=max_dt_fraction))
+    x = np.array([[-r - 0.5 * gap, 0.0, 2.0 * D], [r + 0.5 * gap, 0.0, 2.0 * D]])
+    state = GrainState.at_rest(x, np.full(2, r))
+    state.v[0, 0], state.v[1, 0] = 0.5 * speed, -0.5 * speed
+    sim = Simulation(params, state)
+    m_eff = 0.5 * D**3
+    t_exact = contact.collision_time(m_eff)
+    overlap = [-gap]
+    times = [sim.t]
+    cpu0 = time.process_time()
+    limit = int(10 * (t_exact + gap / speed) / dt) + 10
+    for _ in range(limit):
+        sim.advance(1)
+        overlap.append(2.0 * r - float(sim.x[1, 0] - sim.x[0, 0]))
+        times.append(sim.t)
+        if overlap[-2] > 0 >= overlap[-1]:
+            break
+    else:
+        raise RuntimeError(f"head-on collision with dt = {dt:g}, k_n = {contact.k_n:g} did not end in "
+                           f"{limit} steps")
+    cpu = time.process_time() - cpu0
+    overlap, times = np.array(overlap), np.array(times)
+    enter = int(np.flatnonzero(overlap > 0)[0])
+    leave = len(overlap) - 1
+    t_in = times[enter - 1] + (times[enter] - times[enter - 1]) * (-overlap[enter - 1]) / (
+        overlap[enter] - overlap[enter - 1])
+    t_out = times[leave - 1] + (times[leave] - times[leave - 1]) * overlap[leave - 1] / (
+        overlap[leave - 1] - overlap[leave])
+    u_after = float(sim.v[1, 0] - sim.v[0, 0])
+    return {"e": u_after / speed, "t_c": float(t_out - t_in), "max_overlap": float(overlap.max() / r),
+            "steps": len(overlap) - 1, "cpu_s": cpu, "e_exact": contact.e, "t_c_exact": t_exact}

@@ -1,0 +1,119 @@
+"""The knobs of the speed/accuracy study and how each one changes a configuration.
+
+A setting is the reference configuration (the ``dem``, ``packing`` and ``pulses`` sections of the
+workflow config) with one knob turned to one value; settings are named ``<knob><index>`` after the
+position of the value in the config list (``dt0``, ``L_x1``, ...), and ``base`` is the reference
+itself. What each knob changes, in reduced units:
+
+* ``dt`` [sqrt(d/g)]: the time step; the guard is opened to ``open_dt_fraction`` of the shortest
+  collision so that steps up to near the stability limit can be measured.
+* ``k_n`` [m g / d]: the normal stiffness, with dt scaled as k_n^-1/2 so that the steps per
+  collision stay those of the reference (the collision time scales as k_n^-1/2), rounded down to
+  a whole number of steps per V_f frame (``pulses.frame``).
+* ``n`` [1]: the number of grains at fixed box section, i.e. the column height; L_z scales with n
+  so that the rain layer keeps its headroom.
+* ``L_x`` [d]: the box width, with L_y = 2 L_x as in the paper's 10 x 20 cell and n scaled with
+  L_x L_y so that the column height stays that of the reference.
+* ``skin`` [d]: the Verlet skin (cost only: the forces are the same whatever the skin).
+* ``rest`` [sqrt(g d)]: the largest speed of a packing "at rest" (``packing.rest.max_speed``),
+  with ``ke_per_grain`` scaled with its square.
+* ``T_on`` [sqrt(d/g)]: the force-on duration of a pulse.
+* ``pulse_rest`` [sqrt(g d)]: the largest speed at rest between pulses (``pulses.rest.max_speed``),
+  ``ke_per_grain`` scaled with its square.
+"""
+
+from __future__ import annotations
+
+import copy
+import math
+
+from grains.errors import ConfigError
+
+PACKING_KNOBS = ("dt", "k_n", "n", "L_x", "skin", "rest")
+PULSE_ONLY_KNOBS = ("T_on", "pulse_rest")
+KNOBS = PACKING_KNOBS + PULSE_ONLY_KNOBS
+UNITS = {"dt": "sqrt(d/g)", "k_n": "m g/d", "n": "1", "L_x": "d", "skin": "d", "rest": "sqrt(g d)",
+         "T_on": "sqrt(d/g)", "pulse_rest": "sqrt(g d)"}
+BASE = "base"
+
+
+def reference_value(config: dict, knob: str) -> float:
+    """The knob's value in the reference configuration."""
+    dem, packing, pulses = config["dem"], config["packing"], config["pulses"]
+    return float({
+        "dt": lambda: dem["numerics"]["dt"], "k_n": lambda: dem["contact"]["k_n"],
+        "n": lambda: dem["grains"]["n"], "L_x": lambda: dem["box"]["L_x"],
+        "skin": lambda: dem["numerics"]["skin"], "rest": lambda: packing["rest"]["max_speed"],
+        "T_on": lambda: pulses["T_on"], "pulse_rest": lambda: pulses["rest"]["max_speed"],
+    }[knob]())
+
+
+def _scaled_rest(rest: dict, speed: float) -> dict:
+    ratio = speed / rest["max_speed"]
+    return {**rest, "max_speed": speed, "ke_per_grain": rest["ke_per_grain"] * ratio**2}
+
+
+def turned(config: dict, knob: str, value: float, open_dt_fraction: float = 0.3) -> dict:
+    """A copy of the {dem, packing, pulses} sections of ``config`` with ``knob`` set to ``value``."""
+    if knob not in KNOBS:
+        raise ConfigError(f"tradeoff knob {knob!r}: must be one of {list(KNOBS)}")
+    if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
+        raise ConfigError(f"tradeoff.knobs.{knob}: value {value!r} must be a finite number > 0")
+    out = {key: copy.deepcopy(config[key]) for key in ("dem", "packing", "pulses")}
+    dem = out["dem"]
+    ref = reference_value(config, knob)
+    if knob == "dt":
+        dem["numerics"].update(dt=float(value), max_dt_fraction=max(open_dt_fraction,
+                                                                    dem["numerics"]["max_dt_fraction"]))
+    elif knob == "k_n":
+        dem["contact"]["k_n"] = float(value)
+        frame = out["pulses"]["frame"]  # a whole number of steps per frame, at most the scaled dt
+        dem["numerics"]["dt"] = frame / math.ceil(frame / (dem["numerics"]["dt"] * math.sqrt(ref / value)) - 1e-9)
+    elif knob == "n":
+        if value != int(value):
+            raise ConfigError(f"tradeoff.knobs.n: value {value!r} must be an integer number of grains")
+        dem["grains"]["n"] = int(value)
+        dem["box"]["L_z"] = dem["box"]["L_z"] * value / ref
+    elif knob == "L_x":
+        area = value * 2.0 * value / (dem["box"]["L_x"] * dem["box"]["L_y"])
+        dem["box"].update(L_x=float(value), L_y=2.0 * value)
+        dem["grains"]["n"] = int(round(dem["grains"]["n"] * area))
+    elif knob == "skin":
+        dem["numerics"]["skin"] = float(value)
+    elif knob == "rest":
+        out["packing"]["rest"] = _scaled_rest(out["packing"]["rest"], float(value))
+    elif knob == "T_on":
+        out["pulses"]["T_on"] = float(value)
+    elif knob == "pulse_rest":
+        out["pulses"]["rest"] = _scaled_rest(out["pulses"]["rest"], float(value))
+    return out
+
+
+def settings(tradeoff: dict) -> dict[str, tuple[str, float]]:
+    """{setting name: (knob, value)} for every value of every knob of the ``tradeoff.knobs`` section,
+    plus ``base`` (knob "", value NaN)."""
+    out = {BASE: ("", math.nan)}
+    for knob, spec in tradeoff["knobs"].items():
+        for i, value in enumerate(spec["values"]):
+            out[f"{knob}{i}"] = (knob, float(value))
+    return out
+
+
+def packing_setting(name: str, tradeoff: dict) -> str:
+    """The setting whose packing a setting's pulses start from: itself for a packing knob, ``base``
+    for a knob of the pulses only."""
+    knob, _ = settings(tradeoff)[name]
+    return name if knob in PACKING_KNOBS else BASE
+
+
+def reference_setting(tradeoff: dict, knob: str, config: dict) -> str:
+    """The setting a knob's errors are measured against: the value named ``reference`` (``base`` when it
+    is the configuration's own value)."""
+    ref = float(tradeoff["knobs"][knob]["reference"])
+    if math.isclose(ref, reference_value(config, knob), rel_tol=1e-12):
+        return BASE
+    for i, value in enumerate(tradeoff["knobs"][knob]["values"]):
+        if math.isclose(float(value), ref, rel_tol=1e-12):
+            return f"{knob}{i}"
+    raise ValueError(f"tradeoff.knobs.{knob}.reference = {ref}: must be one of its values or the config's "
+                     f"{reference_value(config, knob)}")

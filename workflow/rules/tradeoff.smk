@@ -1,0 +1,137 @@
+# Speed against accuracy (README "Speed against accuracy"): the settings of config["tradeoff"], one knob
+# at a time around this config; off the default target, run with `snakemake --cores 2 tradeoff`.
+# Every setting's packing and every (setting, amplitude) series is its own job.
+from grains.tradeoff import knobs as tradeoff_knobs
+from grains.tradeoff import study as tradeoff_study
+
+TRADEOFF_CODE = (*PULSES, "analysis/series.py", "analysis/maps.py", "analysis/coarse_grain.py",
+                 "analysis/correlation.py", "analysis/increments.py", "tradeoff/knobs.py", "tradeoff/study.py",
+                 "stages.py:packing")
+
+
+def tradeoff_settings():
+    return tradeoff_knobs.settings(config["tradeoff"]) if "tradeoff" in config else {}
+
+
+def tradeoff_packing_settings():
+    return [s for s, (knob, _) in tradeoff_settings().items() if knob in ("", *tradeoff_knobs.PACKING_KNOBS)]
+
+
+def tradeoff_pulse_settings():
+    with_pulses = ("", *config["tradeoff"]["pulses"]["knobs"]) if "tradeoff" in config else ()
+    return [s for s, (knob, _) in tradeoff_settings().items() if knob in with_pulses]
+
+
+def tradeoff_series_files():
+    return {s: expand("results/tradeoff/series/{setting}/{amplitude}.nc", setting=s,
+                      amplitude=sorted(config["tradeoff"]["pulses"]["amplitudes"]))
+            for s in tradeoff_pulse_settings()}
+
+
+def tradeoff_setting_json(wildcards):
+    return canonical(tradeoff_study.setting_config(config, wildcards.setting))
+
+
+def tradeoff_label_json(wildcards):
+    return canonical(tradeoff_study.label(config, wildcards.setting))
+
+
+def tradeoff_packing_of(wildcards):
+    setting = tradeoff_knobs.packing_setting(wildcards.setting, config["tradeoff"])
+    return f"results/tradeoff/packing/{setting}.nc"
+
+
+rule tradeoff_packing:
+    output:
+        "results/tradeoff/packing/{setting}.nc",
+    log:
+        "results/logs/tradeoff_packing/{setting}.log",
+    benchmark:
+        "results/benchmarks/tradeoff_packing/{setting}.tsv"
+    threads: config["execution"]["dem_threads"]
+    resources:
+        mem_mb=1000,
+        runtime=60,
+    params:
+        setting=tradeoff_setting_json,
+        label=tradeoff_label_json,
+        seed=lambda w: config["tradeoff"]["seed"],
+        code=code(*TRADEOFF_CODE),
+    script:
+        "../scripts/tradeoff_packing.py"
+
+
+rule tradeoff_series:
+    input:
+        packing=tradeoff_packing_of,
+    output:
+        "results/tradeoff/series/{setting}/{amplitude}.nc",
+    log:
+        "results/logs/tradeoff_series/{setting}_{amplitude}.log",
+    benchmark:
+        "results/benchmarks/tradeoff_series/{setting}_{amplitude}.tsv"
+    threads: config["execution"]["dem_threads"]
+    resources:
+        mem_mb=1000,
+        runtime=60,
+    params:
+        setting=tradeoff_setting_json,
+        label=tradeoff_label_json,
+        P_DEM=lambda w: config["tradeoff"]["pulses"]["amplitudes"][w.amplitude],
+        n_pulses=lambda w: config["tradeoff"]["pulses"]["n_pulses"],
+        maps=section_json("stress", "maps"),
+        code=code(*TRADEOFF_CODE),
+    script:
+        "../scripts/tradeoff_series.py"
+
+
+rule tradeoff_collect:
+    input:
+        packings=lambda w: expand("results/tradeoff/packing/{setting}.nc", setting=tradeoff_packing_settings()),
+        series=lambda w: [f for files in tradeoff_series_files().values() for f in files],
+        main=series_summaries(),
+    output:
+        table="results/tradeoff/tradeoff.nc",
+        statistics="results/tradeoff/pulse_statistics.nc",
+    log:
+        "results/logs/tradeoff_collect/tradeoff.log",
+    benchmark:
+        "results/benchmarks/tradeoff_collect/tradeoff.tsv"
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=10,
+    params:
+        config=lambda w: canonical({k: config[k] for k in ("dem", "packing", "pulses", "series", "tradeoff")}),
+        code=code(*TRADEOFF_CODE, "tradeoff/collision.py", "tradeoff/table.py", "analysis/threshold.py",
+                  "analysis/static.py"),
+    script:
+        "../scripts/tradeoff_collect.py"
+
+
+rule plot_fig_tradeoff:
+    input:
+        table="results/tradeoff/tradeoff.nc",
+        statistics="results/tradeoff/pulse_statistics.nc",
+    output:
+        pdf=report("results/figures/fig_tradeoff.pdf", caption="../report/fig_tradeoff.rst", category="Trade-off"),
+        png="results/figures/fig_tradeoff.png",
+    log:
+        "results/logs/plot_fig_tradeoff/fig.log",
+    benchmark:
+        "results/benchmarks/plot_fig_tradeoff/fig.tsv"
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    params:
+        code=code("figures/fig_tradeoff.py", *FIGURE),
+    script:
+        "../scripts/plot_fig_tradeoff.py"
+
+
+rule tradeoff:
+    input:
+        "results/tradeoff/tradeoff.nc",
+        "results/tradeoff/pulse_statistics.nc",
+        expand("results/figures/fig_tradeoff.{ext}", ext=("pdf", "png")),
