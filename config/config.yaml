@@ -59,7 +59,7 @@ tradeoff:
     n: {values: [500, 2000], reference: 2000}                             # column height, L_z scaled
     L_x: {values: [4.0, 8.0], reference: 8.0}                              # L_y = 2 L_x, height kept
     skin: {values: [0.05, 0.1, 0.4, 0.8], reference: 0.2}
-    rest: {values: [3.0e-2, 5.0e-3, 2.5e-3], reference: 2.5e-3}
+    rest: {values: [3.0e-2, 5.0e-3], reference: 5.0e-3}        # below ~3e-3 a rattler never stops
     T_on: {values: [1.0, 4.0], reference: 4.0}
     pulse_rest: {values: [1.0e-1, 2.0e-2], reference: 2.0e-2}
   pulses:

@@ -35,13 +35,11 @@ def validate(config: dict) -> dict:
         e = errors[0]
         allowed = e.schema.get("description", "")
         raise ConfigError(f"config {_path(e)} = {e.instance!r}: {e.message}" + (f" ({allowed})" if allowed else ""))
-    from grains.dem.packing import rain_params_from_dict
     from grains.dem.params import DEMParams, RestCriterion
-
     from grains.dem.protocols import PulseProtocol
 
     dem = DEMParams.from_dict(config["dem"])
-    rain_params_from_dict(config["packing"]["rain"])
+    check_rain(dem, config["packing"])
     RestCriterion(**config["packing"]["rest"])
     pulses = config["pulses"]
     proto = PulseProtocol.from_dict({k: v for k, v in pulses.items() if k != "seed"})
@@ -67,6 +65,16 @@ def validate(config: dict) -> dict:
     return config
 
 
+def check_rain(dem, packing: dict) -> None:
+    """The rainfall's insertion layer must clear the settled pile (:func:`grains.dem.packing.check_rain_fits`),
+    checked on the diameters of seed 0 (the bound is loose enough for any seed)."""
+    import numpy as np
+
+    from grains.dem.packing import check_rain_fits, draw_diameters, rain_params_from_dict
+
+    check_rain_fits(dem, rain_params_from_dict(packing["rain"]), draw_diameters(dem.grains, np.random.default_rng(0)))
+
+
 def _check_tradeoff(config: dict) -> None:
     """Every setting of the speed/accuracy study must be a valid configuration, before any run."""
     from grains.dem.params import DEMParams, RestCriterion
@@ -89,6 +97,7 @@ def _check_tradeoff(config: dict) -> None:
         cfg = study.setting_config(config, name)
         try:
             dem = DEMParams.from_dict(cfg["dem"])
+            check_rain(dem, cfg["packing"])
             RestCriterion(**cfg["packing"]["rest"])
             PulseProtocol.from_dict(protocol_section(cfg["pulses"])).frame_steps(dem.numerics.dt)
         except ConfigError as err:

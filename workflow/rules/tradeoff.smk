@@ -1,11 +1,13 @@
 # Speed against accuracy (README "Speed against accuracy"): the settings of config["tradeoff"], one knob
 # at a time around this config; off the default target, run with `snakemake --cores 2 tradeoff`.
-# Every setting's packing and every (setting, amplitude) series is its own job.
+# Every setting's packing and every (setting, amplitude) series is its own job. Their params hold the
+# setting's whole {dem, packing, pulses} config, so tradeoff/knobs.py (which derives it) is not in their
+# code hash: editing a knob's rule reruns exactly the settings whose config it changes.
 from grains.tradeoff import knobs as tradeoff_knobs
 from grains.tradeoff import study as tradeoff_study
 
 TRADEOFF_CODE = (*PULSES, "analysis/series.py", "analysis/maps.py", "analysis/coarse_grain.py",
-                 "analysis/correlation.py", "analysis/increments.py", "tradeoff/knobs.py", "tradeoff/study.py",
+                 "analysis/correlation.py", "analysis/increments.py", "tradeoff/study.py",
                  "stages.py:packing")
 
 
@@ -103,8 +105,8 @@ rule tradeoff_collect:
         runtime=10,
     params:
         config=lambda w: canonical({k: config[k] for k in ("dem", "packing", "pulses", "series", "tradeoff")}),
-        code=code(*TRADEOFF_CODE, "tradeoff/collision.py", "tradeoff/table.py", "analysis/threshold.py",
-                  "analysis/static.py"),
+        code=code(*TRADEOFF_CODE, "tradeoff/knobs.py", "tradeoff/collision.py", "tradeoff/table.py",
+                  "analysis/threshold.py", "analysis/static.py"),
     script:
         "../scripts/tradeoff_collect.py"
 

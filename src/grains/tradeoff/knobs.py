@@ -10,8 +10,8 @@ itself. What each knob changes, in reduced units:
 * ``k_n`` [m g / d]: the normal stiffness, with dt scaled as k_n^-1/2 so that the steps per
   collision stay those of the reference (the collision time scales as k_n^-1/2), rounded down to
   a whole number of steps per V_f frame (``pulses.frame``).
-* ``n`` [1]: the number of grains at fixed box section, i.e. the column height; L_z scales with n
-  so that the rain layer keeps its headroom.
+* ``n`` [1]: the number of grains at fixed box section, i.e. the column height; L_z grows with n
+  (never below the reference's) so that the rain layer keeps its headroom.
 * ``L_x`` [d]: the box width, with L_y = 2 L_x as in the paper's 10 x 20 cell and n scaled with
   L_x L_y so that the column height stays that of the reference.
 * ``skin`` [d]: the Verlet skin (cost only: the forces are the same whatever the skin).
@@ -73,7 +73,7 @@ def turned(config: dict, knob: str, value: float, open_dt_fraction: float = 0.3)
         if value != int(value):
             raise ConfigError(f"tradeoff.knobs.n: value {value!r} must be an integer number of grains")
         dem["grains"]["n"] = int(value)
-        dem["box"]["L_z"] = dem["box"]["L_z"] * value / ref
+        dem["box"]["L_z"] = dem["box"]["L_z"] * max(1.0, value / ref)
     elif knob == "L_x":
         area = value * 2.0 * value / (dem["box"]["L_x"] * dem["box"]["L_y"])
         dem["box"].update(L_x=float(value), L_y=2.0 * value)
