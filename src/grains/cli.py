@@ -11,6 +11,10 @@ Each stage reads a config file (validated like the workflow's) and writes netCDF
     python -m grains acoustics --config config/config.yaml PROFILES FORCES
     python -m grains force-field --config config/config.yaml OUT.nc
     python -m grains export STATE.nc OUT.xyz|OUT.vtk [--pulse N]
+    python -m grains tradeoff-packing --config config/config.yaml --setting dt0 OUT.nc
+    python -m grains tradeoff-series --config config/config.yaml --setting dt0 --amplitude a575 PACKING.nc OUT.nc
+    python -m grains tradeoff-collect --config C --packings P... --series S... --main SUMMARY... TABLE STATISTICS
+    python -m grains tradeoff-table results/tradeoff/tradeoff.nc
     python -m grains warmup
 
 Series and sweeps resume from ``--checkpoint DIR`` when given (a killed run continues from its last
@@ -62,6 +66,16 @@ def _parser() -> argparse.ArgumentParser:
     stage("force-field", "the focused force on two planes, in dB", ["output"])
     p = stage("export", "a saved state to extended XYZ or legacy VTK", ["state", "output"], config=False)
     p.add_argument("--pulse", type=int, default=None, help="rest state n_p of a series *_rest.nc file")
+    p = stage("tradeoff-packing", "the packing of one setting of the speed/accuracy study", ["output"], threads=True)
+    p.add_argument("--setting", required=True, help="setting name: base, or knob and index (dt0, L_x1, ...)")
+    p = stage("tradeoff-series", "the series of one setting and amplitude of the study", ["output"], packing=True,
+              threads=True)
+    p.add_argument("--setting", required=True)
+    p.add_argument("--amplitude", required=True, help="a name of tradeoff.pulses.amplitudes")
+    p = stage("tradeoff-collect", "cost and error of every setting", ["table", "statistics"])
+    for flag in ("--packings", "--series", "--main"):
+        p.add_argument(flag, nargs="+", required=True, help=f"the study's {flag[2:]} files")
+    stage("tradeoff-table", "print the study's cost and error per knob as a Markdown table", ["table"], config=False)
     p = stage("warmup", "compile every numba kernel once (before parallel jobs)", [], config=False)
     p.add_argument("--threads", type=int, default=1)
     return parser
@@ -109,6 +123,25 @@ def main(argv: list[str] | None = None) -> int:
         from grains import export
 
         export.export(io.read(args.state), args.output, pulse=args.pulse)
+    elif args.stage.startswith("tradeoff-"):
+        from grains.tradeoff import study, table
+
+        if args.stage == "tradeoff-packing":
+            ds = study.packing_stage(study.setting_config(cfg, args.setting), cfg["tradeoff"]["seed"],
+                                     study.label(cfg, args.setting), threads=args.threads)
+            io.write(ds, args.output)
+        elif args.stage == "tradeoff-series":
+            ds = study.series_stage(io.read(args.packing), study.setting_config(cfg, args.setting),
+                                    cfg["tradeoff"]["pulses"]["amplitudes"][args.amplitude],
+                                    cfg["tradeoff"]["pulses"]["n_pulses"], cfg["stress"]["maps"],
+                                    study.label(cfg, args.setting), threads=args.threads)
+            io.write(ds, args.output)
+        elif args.stage == "tradeoff-collect":
+            for ds, path in zip(table.collect_stage(cfg, args.packings, args.series, args.main),
+                                (args.table, args.statistics)):
+                io.write(ds, path)
+        else:
+            print(table.markdown(io.read(args.table)))
     elif args.stage == "warmup":
         from grains.dem import protocols
 

@@ -201,3 +201,25 @@ def collect_stage(config: dict, packing_files, series_files, main_summary_files)
     for ds, title in ((table, "cost and error of every setting"), (stats, "pulses per amplitude")):
         ds.attrs.update(io.provenance({"tradeoff": tradeoff}, seed=tradeoff["seed"], title=f"Trade-off: {title}"))
     return table, stats
+
+
+def markdown(table: xr.Dataset, quantities=None) -> str:
+    """The study as a Markdown table: one row per (knob, value), its cost and its errors (percent for
+    relative errors, P_DEM units for P_half, absolute for <C>); the reference row of each knob marked."""
+    quantities = [q for q in (quantities or QUANTITIES) if f"{q}_error" in table]
+    head = ["knob", "value", "packing CPU s", "pulses CPU s"] + [
+        f"{q} ({'%' if QUANTITIES[q][2] == 'relative' else 'abs'})" for q in quantities]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for k in range(table.sizes["point"]):
+        p = table.isel(point=k)
+        ref = str(p.reference.values) == str(p.setting.values)
+        cells = [str(p.knob.values), f"{float(p.value):.4g}" + (" (ref.)" if ref else "") +
+                 (" (config)" if str(p.setting.values) == knobs.BASE else "")]
+        for c in ("packing_cpu_s", "pulses_cpu_s"):
+            cells.append(f"{float(p[c]):.0f}" if c in p and np.isfinite(float(p[c])) else "")
+        for q in quantities:
+            e = float(p[f"{q}_error"])
+            scale = 100.0 if QUANTITIES[q][2] == "relative" else 1.0
+            cells.append("" if np.isnan(e) else f"{scale * e:.2g}")
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines)
