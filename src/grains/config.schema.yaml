@@ -54,7 +54,7 @@ properties:
         properties:
           dt: {type: number, exclusiveMinimum: 0, default: 5.0e-4, description: "time step [sqrt(d/g)], > 0"}
           skin: {type: number, exclusiveMinimum: 0, default: 0.2, description: "Verlet skin [d], > 0"}
-          max_dt_fraction: {type: number, exclusiveMinimum: 0, maximum: 0.3, default: 0.05, description: "largest dt as a fraction of the shortest collision time, in (0, 0.3]"}
+          max_dt_fraction: {type: number, exclusiveMinimum: 0, maximum: 0.3, default: 0.05, description: "largest dt as a fraction of the shortest collision time, in (0, 0.3] and at most half the stability limit over that time (checked with the contact law)"}
           max_overlap: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.25, description: "largest overlap as a fraction of the smaller radius, in (0, 1)"}
           gravity: {type: number, minimum: 0, default: 1.0, description: "gravity [g], >= 0"}
   packing:

@@ -8,14 +8,16 @@ from grains.dem.state import GrainState
 
 
 def scene(x, radius, v=None, w=None, *, box=(20.0, 20.0, 20.0), gravity=1.0, dt=5.0e-4, threads=1,
-          **contact) -> Simulation:
-    """A Simulation of the given grains (positions [d], radii [d], velocities, spins)."""
+          max_dt_fraction=0.05, **contact) -> Simulation:
+    """A Simulation of the given grains (positions [d], radii [d], velocities, spins); the size range
+    is that of the radii (and includes 1)."""
     radius = np.asarray(radius, float)
+    d_min, d_max = min(1.0, 2 * radius.min()), max(1.0, 2 * radius.max())
     params = DEMParams(
         contact=ContactParams(**contact),
-        grains=GrainParams(n=len(radius), d_min=min(1.0, 2 * radius.min()), d_max=max(1.0, 2 * radius.max())),
+        grains=GrainParams(n=len(radius), d_sd=0.11 if d_min < d_max else 0.0, d_min=d_min, d_max=d_max),
         box=BoxParams(*box),
-        numerics=NumericsParams(dt=dt, gravity=gravity, max_dt_fraction=0.3),
+        numerics=NumericsParams(dt=dt, gravity=gravity, max_dt_fraction=max_dt_fraction),
     )
     state = GrainState.at_rest(x, radius)
     if v is not None:
@@ -29,3 +31,20 @@ def scene(x, radius, v=None, w=None, *, box=(20.0, 20.0, 20.0), gravity=1.0, dt=
 
 def pair_overlap(sim, i=0, j=1) -> float:
     return sim.r[i] + sim.r[j] - float(np.linalg.norm(sim.x[i] - sim.x[j]))
+
+
+def head_on(r_i, r_j, speed, gap=0.05, **kwargs) -> Simulation:
+    """Two grains gap [d] apart on the x axis, closing at speed [sqrt(g d)], without gravity."""
+    return scene([[-r_i - gap, 0, 10], [r_j + gap, 0, 10]], [r_i, r_j],
+                 v=[[speed / 2, 0, 0], [-speed / 2, 0, 0]], gravity=0.0, **kwargs)
+
+
+def through_contact(sim, touching) -> int:
+    """Advance step by step until touching(sim) has held and ended; returns how many steps it held."""
+    steps = 0
+    while True:
+        sim.advance(1)
+        if touching(sim):
+            steps += 1
+        elif steps:
+            return steps

@@ -89,8 +89,9 @@ class GrainParams:
         _require(_number("dem.grains.d_sd", self.d_sd) >= 0, "dem.grains.d_sd", self.d_sd, ">= 0")
         _require(0 < _number("dem.grains.d_min", self.d_min) <= 1, "dem.grains.d_min", self.d_min, "in (0, 1]")
         _require(_number("dem.grains.d_max", self.d_max) >= 1, "dem.grains.d_max", self.d_max, ">= 1")
-        if self.d_sd == 0:
-            _require(self.d_min <= 1 <= self.d_max, "dem.grains.d_min", self.d_min, "<= 1 <= d_max")
+        if self.d_sd > 0:   # rejection sampling needs a window of non-zero width
+            _require(self.d_min < self.d_max, "dem.grains.d_min", self.d_min,
+                     f"< dem.grains.d_max = {self.d_max!r} when d_sd > 0")
 
 
 @dataclass(frozen=True)
@@ -155,7 +156,7 @@ class NumericsParams:
         _require(_number("dem.numerics.skin", self.skin) > 0, "dem.numerics.skin", self.skin, "> 0")
         _require(0 < _number("dem.numerics.max_dt_fraction", self.max_dt_fraction) <= 0.3,
                  "dem.numerics.max_dt_fraction", self.max_dt_fraction,
-                 "in (0, 0.3] (velocity Verlet is unstable beyond 2/omega_0 = 0.64 t_c)")
+                 "in (0, 0.3] (0.3 t_c < 1/omega_0, half the stability limit of an undamped spring)")
         _require(0 < _number("dem.numerics.max_overlap", self.max_overlap) < 1,
                  "dem.numerics.max_overlap", self.max_overlap, "in (0, 1)")
         _require(_number("dem.numerics.gravity", self.gravity) >= 0, "dem.numerics.gravity",
@@ -256,11 +257,55 @@ def shortest_collision(contact: ContactParams, grains: GrainParams) -> tuple[flo
     return contact.collision_time(0.5 * m_min), f"two grains of diameter d_min = {grains.d_min:g}"
 
 
+def verlet_stability_limit(omega: float, beta: float) -> float:
+    """Largest stable time step of the engine's velocity Verlet on a linear spring with a dashpot
+    [sqrt(d/g)]: 2 (sqrt(1 + beta^2) - beta) / omega, which is 2 / omega without damping.
+
+    The dashpot reads the half-step velocity, so one step maps (x_n, dt v_(n-1/2)) by a matrix
+    of trace 2 - w^2 - 2 beta w and determinant 1 - 2 beta w (w = omega dt); Jury's conditions
+    give stability for w < 2 (sqrt(1 + beta^2) - beta). omega [sqrt(g/d)]; beta [1] damping ratio.
+    """
+    return 2.0 * (math.sqrt(1.0 + beta**2) - beta) / omega
+
+
+def stability_limit(contact: ContactParams, grains: GrainParams) -> tuple[float, str]:
+    """The stability limit of the stiffest, lightest contact, two grains of diameter d_min
+    (m_eff = d_min^3 / 2; a wall contact has m_eff = m, twice as heavy) [sqrt(d/g)], and which
+    spring sets it.
+
+    Normal spring: omega_n = sqrt(k_n / m_eff), damping ratio beta(e). Tangential spring, stuck:
+    the contact point has effective mass 2/7 m_eff once the spins are counted, so
+    omega_t = sqrt(7 k_t / (2 m_eff)) (= omega_n for k_t = 2/7 k_n) and the damping ratio is
+    7/2 damping_t beta omega_n / omega_t. The smaller of the two limits is returned.
+    """
+    m_eff = 0.5 * grains.d_min**3
+    beta = restitution_log_factor(contact.e)
+    omega_n = math.sqrt(contact.k_n / m_eff)
+    omega_t = math.sqrt(3.5 * contact.k_tangential / m_eff)
+    normal = verlet_stability_limit(omega_n, beta)
+    tangential = verlet_stability_limit(omega_t, 3.5 * contact.damping_t * beta * omega_n / omega_t)
+    spring = "normal" if normal <= tangential else "tangential"
+    return min(normal, tangential), f"the {spring} spring of two grains of diameter d_min = {grains.d_min:g}"
+
+
 def check_time_step(numerics: NumericsParams, contact: ContactParams, grains: GrainParams) -> None:
-    """Refuse dt > max_dt_fraction x the shortest collision time, naming the pair and the limit."""
+    """Refuse a max_dt_fraction that would admit a dt beyond half the stability limit, then a
+    dt > max_dt_fraction x the shortest collision time, naming the pair and both limits.
+
+    Every admitted dt is therefore at most half the stability limit of the stiffest, lightest
+    contact; for e = 0.86 and k_t = 2/7 k_n that bound is 0.29 t_c (0.32 t_c for e = 1, 0.038 t_c
+    for e = 1e-3, whose collisions last long compared with 1 / omega_n).
+    """
     t_c, pair = shortest_collision(contact, grains)
+    t_s, spring = stability_limit(contact, grains)
+    law = f"k_n = {contact.k_n:g}, k_t = {contact.k_tangential:g}, e = {contact.e:g}, " \
+          f"damping_t = {contact.damping_t:g}"
+    if numerics.max_dt_fraction * t_c > 0.5 * t_s:
+        raise ConfigError(f"dem.numerics.max_dt_fraction = {numerics.max_dt_fraction:g}: must be <= "
+                          f"{0.5 * t_s / t_c:.4g}, so that dt stays within half the stability limit "
+                          f"{t_s:.4g} of {spring} (collision time {t_c:.4g}; {law})")
     limit = numerics.max_dt_fraction * t_c
     if numerics.dt > limit:
         raise ConfigError(f"dem.numerics.dt = {numerics.dt:g}: must be <= {limit:.4g}, "
                           f"{numerics.max_dt_fraction:g} x the collision time {t_c:.4g} of {pair} "
-                          f"(k_n = {contact.k_n:g}, e = {contact.e:g})")
+                          f"(stability limit {t_s:.4g}, of {spring}; {law})")
