@@ -30,7 +30,11 @@ def test_escape_through_a_wall_in_one_step_is_reported():
         sim.advance(1)
 
 
-def test_coincident_centres_are_reported():
-    sim = scene([[0, 0, 5.0], [0, 0, 5.0]], [0.5, 0.5], gravity=0.0)
-    with pytest.raises(SimulationError, match=r"coincides with another grain's centre"):
+def test_a_grain_landing_on_another_grains_centre_is_reported():
+    """Grain 1 moves 1.5 d in one step (exact in binary: 6.5 - 3000 x 5e-4 = 5) onto grain 0's
+    centre, where the contact normal is undefined; a state that starts so is refused before the
+    run (test_extremes)."""
+    sim = scene([[0, 0, 5.0], [0, 0, 6.5]], [0.5, 0.5], v=[[0, 0, 0], [0, 0, -3000.0]], gravity=0.0)
+    with pytest.raises(SimulationError, match=r"at step 1 \(t = 0.0005\), grain 0 .* coincides with another "
+                                              r"grain's centre"):
         sim.advance(1)

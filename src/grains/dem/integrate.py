@@ -164,6 +164,42 @@ class Simulation:
         self.touch = np.ones(len(ci), np.uint8)
         self._rebuild(count=False)
         self.xi, self.pf = np.ascontiguousarray(self.xi[:, :3]), np.ascontiguousarray(self.xi[:, 3:])
+        self._check_start()
+
+    def _check_start(self) -> None:
+        """Refuse, before any step, grains outside the size range the time step was checked for,
+        coincident centres and overlaps the overlap guard would stop at once."""
+        g = self.params.grains
+        outside = np.flatnonzero((2.0 * self.r < g.d_min) | (2.0 * self.r > g.d_max))
+        if outside.size:
+            k = int(outside[0])
+            raise ConfigError(f"state: grain {k} has diameter {2.0 * self.r[k]:.6g}, outside "
+                              f"[dem.grains.d_min, dem.grains.d_max] = [{g.d_min:g}, {g.d_max:g}] for which "
+                              f"the time step was checked")
+        limit = self.params.numerics.max_overlap
+        i = np.repeat(np.arange(self.n), np.diff(self.start))
+        j = self.partner
+        dist = np.linalg.norm(self.x[i] - self.x[j], axis=1)
+        same = np.flatnonzero(dist == 0.0)
+        if same.size:
+            p = int(same[0])
+            raise ConfigError(f"state: grains {i[p]} and {j[p]} have the same centre "
+                              f"{self.x[i[p]].tolist()}; their contact normal is undefined")
+        depth = self.r[i] + self.r[j] - dist
+        excess = depth - limit * np.minimum(self.r[i], self.r[j])
+        gaps = np.concatenate([self.x - self.lower, self.upper - self.x], axis=1)[:, [0, 3, 1, 4, 2, 5]]
+        wall_excess = (1.0 - limit) * self.r[:, None] - gaps
+        if np.any(excess > 0):
+            p = int(np.argmax(excess))
+            k, who, worst = int(i[p]), f"grain {j[p]}", depth[p]
+        elif np.any(wall_excess > 0):
+            k, w = np.unravel_index(int(np.argmax(wall_excess)), wall_excess.shape)
+            k, who, worst = int(k), f"the {WALL_NAMES[w]} wall", self.r[k] - gaps[k, w]
+        else:
+            return
+        raise ConfigError(f"state: grain {k} overlaps {who} by {worst:.4g} d, beyond "
+                          f"dem.numerics.max_overlap = {limit:g} x the smaller radius; the overlap guard "
+                          f"would stop the run at once")
 
     @property
     def n(self) -> int:
