@@ -8,7 +8,7 @@ import pytest
 from grains.dem.contacts import contact_force
 from grains.dem.params import ContactParams
 
-from .scenes import pair_overlap, scene
+from .scenes import head_on, pair_overlap, scene, through_contact
 
 E = 0.86
 K_N = 1.0e4
@@ -24,19 +24,11 @@ def test_head_on_rebound_gives_e_and_the_collision_time_for_any_pair(r_i, r_j, s
     between steps); momentum conserved to rounding (1e-12 relative): each pair force is applied
     once to i and its negative to j.
     """
-    gap = 0.05
-    sim = scene([[-r_i - gap, 0, 10], [r_j + gap, 0, 10]], [r_i, r_j],
-                v=[[speed / 2, 0, 0], [-speed / 2, 0, 0]], gravity=0.0, k_n=K_N, e=E, mu=0.1)
+    sim = head_on(r_i, r_j, speed, k_n=K_N, e=E, mu=0.1)
     m_i, m_j = sim.m
     p0 = m_i * sim.v[0, 0] + m_j * sim.v[1, 0]
     dt = sim.params.numerics.dt
-    steps_in_contact = 0
-    while True:
-        sim.advance(1)
-        if pair_overlap(sim) > 0:
-            steps_in_contact += 1
-        elif steps_in_contact:
-            break
+    steps_in_contact = through_contact(sim, lambda s: pair_overlap(s) > 0)
     rebound = (sim.v[1, 0] - sim.v[0, 0]) / speed
     assert rebound == pytest.approx(E, rel=1e-2)
     m_eff = m_i * m_j / (m_i + m_j)
@@ -97,13 +89,7 @@ def test_oblique_wall_impact_in_gross_sliding(vx, vz):
     mu, r = 0.1, 0.5
     assert vx / vz > 3.5 * mu * (1 + E)
     sim = scene([[-5, 0, r + 0.02]], [r], v=[[vx, 0, -vz]], gravity=0.0, k_n=K_N, e=E, mu=mu)
-    touched = False
-    while True:
-        sim.advance(1)
-        if sim.x[0, 2] < r:
-            touched = True
-        elif touched:
-            break
+    through_contact(sim, lambda s: s.x[0, 2] < r)
     assert sim.v[0, 2] == pytest.approx(E * vz, rel=1e-2)
     assert sim.v[0, 0] == pytest.approx(vx - mu * (1 + E) * vz, rel=1e-2)
     assert sim.w[0, 1] == pytest.approx(2.5 * mu * (1 + E) * vz / r, rel=1e-2)
