@@ -389,9 +389,8 @@ def test_one_grain_rains_and_rests_on_the_floor():
     np.testing.assert_allclose(sim.wall_forces()[4], [0.0, 0.0, m], atol=1e-6 * m)
 
 
-def test_zero_grains_are_refused_by_the_parameters_and_by_the_state():
-    with pytest.raises(ConfigError, match=r"dem.grains.n = 0: must be an integer >= 1"):
-        GrainParams(n=0)
+def test_a_simulation_of_zero_grains_is_refused():
+    """dem.grains.n = 0 is refused by the parameters (test_params); an empty state by the Simulation."""
     with pytest.raises(ConfigError, match=r"state: 0 grains; a run needs at least one grain"):
         Simulation(DEMParams(grains=GrainParams(n=1), box=BoxParams(4.0, 4.0, 4.0)),
                    GrainState.at_rest(np.zeros((0, 3)), np.zeros(0)))
