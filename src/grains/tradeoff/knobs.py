@@ -6,7 +6,8 @@ position of the value in the config list (``dt0``, ``L_x1``, ...), and ``base`` 
 itself. What each knob changes, in reduced units:
 
 * ``dt`` [sqrt(d/g)]: the time step; the guard is opened to ``open_dt_fraction`` of the shortest
-  collision so that steps up to near the stability limit can be measured.
+  collision, or to the largest fraction the time-step check admits (dt within half the stability
+  limit) if that is smaller, so that steps up to half the stability limit can be measured.
 * ``k_n`` [m g / d]: the normal stiffness, with dt scaled as k_n^-1/2 so that the steps per
   collision stay those of the reference (the collision time scales as k_n^-1/2), rounded down to
   a whole number of steps per V_f frame (``pulses.frame``).
@@ -27,6 +28,7 @@ from __future__ import annotations
 import copy
 import math
 
+from grains.dem.params import DEMParams, shortest_collision, stability_limit
 from grains.errors import ConfigError
 
 PACKING_KNOBS = ("dt", "k_n", "n", "L_x", "skin", "rest")
@@ -48,6 +50,16 @@ def reference_value(config: dict, knob: str) -> float:
     }[knob]())
 
 
+def largest_dt_fraction(dem: dict) -> float:
+    """The largest max_dt_fraction the time-step check admits for a ``dem`` section: dt stays within
+    half the stability limit t_s of the stiffest, lightest contact (:func:`check_time_step`), i.e.
+    0.5 t_s / t_c, rounded down to 3 digits."""
+    params = DEMParams.from_dict({k: v for k, v in dem.items() if k != "numerics"})
+    t_c, _ = shortest_collision(params.contact, params.grains)
+    t_s, _ = stability_limit(params.contact, params.grains)
+    return math.floor(500.0 * t_s / t_c) / 1000.0
+
+
 def _scaled_rest(rest: dict, speed: float) -> dict:
     ratio = speed / rest["max_speed"]
     return {**rest, "max_speed": speed, "ke_per_grain": rest["ke_per_grain"] * ratio**2}
@@ -63,8 +75,8 @@ def turned(config: dict, knob: str, value: float, open_dt_fraction: float = 0.3)
     dem = out["dem"]
     ref = reference_value(config, knob)
     if knob == "dt":
-        dem["numerics"].update(dt=float(value), max_dt_fraction=max(open_dt_fraction,
-                                                                    dem["numerics"]["max_dt_fraction"]))
+        dem["numerics"].update(dt=float(value), max_dt_fraction=max(
+            min(open_dt_fraction, largest_dt_fraction(dem)), dem["numerics"]["max_dt_fraction"]))
     elif knob == "k_n":
         dem["contact"]["k_n"] = float(value)
         frame = out["pulses"]["frame"]  # a whole number of steps per frame, at most the scaled dt
