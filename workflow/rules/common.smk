@@ -6,6 +6,7 @@ import importlib
 from pathlib import Path
 
 from grains import config as grains_config
+from grains import resources as grains_resources
 from grains._source import PACKAGE_DIR, source_hash
 
 grains_config.validate(config)
@@ -48,6 +49,18 @@ def code(*parts):
         else:
             h.update(part.encode() + source_hash((part,)).encode())
     return h.hexdigest()[:16]
+
+
+def dem_job(stage):
+    """Scheduler requests (runtime [min], mem_mb) of a DEM job of stage, from the scene (grains.resources)."""
+    return grains_resources.dem_job(config, stage)
+
+
+def series_analysis_job():
+    return grains_resources.series_analysis_job(config)
+
+
+LIGHT_JOB = grains_resources.light_job()
 
 
 def seed():

@@ -10,8 +10,8 @@ rule make_force_field:
         "results/benchmarks/make_force_field/force_field.tsv"
     threads: 1
     resources:
-        mem_mb=500,
-        runtime=5,
+        mem_mb=LIGHT_JOB["mem_mb"],
+        runtime=LIGHT_JOB["runtime"],
     params:
         dem=section_json("dem"),
         code=code("figures/fig2_packing.py:force_field", "stages.py:force_field", "io.py"),
@@ -32,8 +32,8 @@ rule plot_fig2_packing:
         "results/benchmarks/plot_fig2_packing/fig.tsv"
     threads: 1
     resources:
-        mem_mb=500,
-        runtime=5,
+        mem_mb=LIGHT_JOB["mem_mb"],
+        runtime=LIGHT_JOB["runtime"],
     params:
         code=code("figures/fig2_packing.py", *FIGURE),
     script:
@@ -52,8 +52,8 @@ rule plot_fig3_unjamming:
         "results/benchmarks/plot_fig3_unjamming/fig.tsv"
     threads: 1
     resources:
-        mem_mb=500,
-        runtime=5,
+        mem_mb=LIGHT_JOB["mem_mb"],
+        runtime=LIGHT_JOB["runtime"],
     params:
         code=code("figures/fig3_unjamming.py", *FIGURE),
     script:
@@ -76,8 +76,8 @@ rule plot_fig4_intermittency:
         "results/benchmarks/plot_fig4_intermittency/fig.tsv"
     threads: 1
     resources:
-        mem_mb=500,
-        runtime=5,
+        mem_mb=LIGHT_JOB["mem_mb"],
+        runtime=LIGHT_JOB["runtime"],
     params:
         code=code("figures/fig4_intermittency.py", *FIGURE),
     script:
@@ -96,8 +96,8 @@ rule plot_fig5_hysteresis:
         "results/benchmarks/plot_fig5_hysteresis/fig.tsv"
     threads: 1
     resources:
-        mem_mb=500,
-        runtime=5,
+        mem_mb=LIGHT_JOB["mem_mb"],
+        runtime=LIGHT_JOB["runtime"],
     params:
         code=code("figures/fig5_hysteresis.py", *FIGURE),
     script:
@@ -117,8 +117,8 @@ rule plot_fig8_model:
         "results/benchmarks/plot_fig8_model/fig.tsv"
     threads: 1
     resources:
-        mem_mb=500,
-        runtime=5,
+        mem_mb=LIGHT_JOB["mem_mb"],
+        runtime=LIGHT_JOB["runtime"],
     params:
         code=code("figures/fig8_model.py", *FIGURE),
     script:
@@ -139,8 +139,8 @@ rule plot_fig1b_profiles:
         "results/benchmarks/plot_fig1b_profiles/fig.tsv"
     threads: 1
     resources:
-        mem_mb=500,
-        runtime=5,
+        mem_mb=LIGHT_JOB["mem_mb"],
+        runtime=LIGHT_JOB["runtime"],
     params:
         code=code("figures/fig1_profiles.py", *FIGURE),
     script:
@@ -163,8 +163,8 @@ rule plot_fig_acoustic_forces:
         "results/benchmarks/plot_fig_acoustic_forces/fig.tsv"
     threads: 1
     resources:
-        mem_mb=500,
-        runtime=5,
+        mem_mb=LIGHT_JOB["mem_mb"],
+        runtime=LIGHT_JOB["runtime"],
     params:
         code=code("figures/fig_acoustic_forces.py", *FIGURE),
     script:
@@ -184,8 +184,8 @@ rule plot_fig_model_study:
         "results/benchmarks/plot_fig_model_study/fig.tsv"
     threads: 1
     resources:
-        mem_mb=500,
-        runtime=5,
+        mem_mb=LIGHT_JOB["mem_mb"],
+        runtime=LIGHT_JOB["runtime"],
     params:
         code=code("figures/fig_model_study.py", *FIGURE),
     script:

@@ -14,8 +14,8 @@ rule fit_model_to_dem:
         "results/benchmarks/fit_model_to_dem/fit.tsv"
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=20,
+        mem_mb=LIGHT_JOB["mem_mb"],
+        runtime=LIGHT_JOB["runtime"],
     params:
         fit=section_json("fit"),
         code=code("model/dem_fit.py", "model/likelihood.py", "model/two_state.py", "analysis/fluidized.py",
@@ -36,8 +36,8 @@ rule plot_fig_model_fit:
         "results/benchmarks/plot_fig_model_fit/fig.tsv"
     threads: 1
     resources:
-        mem_mb=500,
-        runtime=5,
+        mem_mb=LIGHT_JOB["mem_mb"],
+        runtime=LIGHT_JOB["runtime"],
     params:
         code=code("figures/fig_model_fit.py", *FIGURE),
     script:

@@ -12,8 +12,8 @@ rule make_model_curves:
         "results/benchmarks/make_model_curves/model.tsv"
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=10,
+        mem_mb=LIGHT_JOB["mem_mb"],
+        runtime=LIGHT_JOB["runtime"],
     params:
         model=section_json("model"),
         code=code("model/two_state.py", "stages.py:model_curves", "io.py"),
@@ -31,8 +31,8 @@ rule make_acoustic_fields:
         "results/benchmarks/make_acoustic_fields/acoustics.tsv"
     threads: 1
     resources:
-        mem_mb=500,
-        runtime=5,
+        mem_mb=LIGHT_JOB["mem_mb"],
+        runtime=LIGHT_JOB["runtime"],
     params:
         acoustics=section_json("acoustics"),
         code=code("acoustics.py", "figures/fig1_profiles.py:profiles", "stages.py:acoustic_fields", "io.py"),
@@ -50,8 +50,8 @@ rule make_model_study:
         "results/benchmarks/make_model_study/model.tsv"
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=10,
+        mem_mb=LIGHT_JOB["mem_mb"],
+        runtime=LIGHT_JOB["runtime"],
     params:
         model=section_json("model"),
         code=code("model/two_state.py", "stages.py:model_study", "io.py"),

@@ -7,8 +7,8 @@ rule make_packing:
         "results/benchmarks/make_packing/seed{seed}.tsv"
     threads: config["execution"]["dem_threads"]
     resources:
-        mem_mb=1000,
-        runtime=60,
+        mem_mb=dem_job("packing")["mem_mb"],
+        runtime=dem_job("packing")["runtime"],
     params:
         dem=section_json("dem"),
         packing=section_json("packing"),

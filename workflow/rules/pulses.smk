@@ -14,8 +14,8 @@ rule run_single_pulse:
         "results/benchmarks/run_single_pulse/{case}_seed{seed}.tsv"
     threads: config["execution"]["dem_threads"]
     resources:
-        mem_mb=1000,
-        runtime=30,
+        mem_mb=dem_job("single")["mem_mb"],
+        runtime=dem_job("single")["runtime"],
     params:
         dem=section_json("dem"),
         pulses=section_json("pulses"),
@@ -38,8 +38,8 @@ rule run_pulse_series:
         "results/benchmarks/run_pulse_series/{case}_seed{seed}.tsv"
     threads: config["execution"]["dem_threads"]
     resources:
-        mem_mb=2000,
-        runtime=120,
+        mem_mb=dem_job("series")["mem_mb"],
+        runtime=dem_job("series")["runtime"],
     params:
         dem=section_json("dem"),
         pulses=section_json("pulses"),
@@ -62,8 +62,8 @@ rule run_amplitude_sweep:
         "results/benchmarks/run_amplitude_sweep/seed{seed}.tsv"
     threads: config["execution"]["dem_threads"]
     resources:
-        mem_mb=2000,
-        runtime=240,
+        mem_mb=dem_job("sweep")["mem_mb"],
+        runtime=dem_job("sweep")["runtime"],
     params:
         dem=section_json("dem"),
         pulses=section_json("pulses"),

@@ -12,8 +12,8 @@ rule make_phi:
         "results/benchmarks/make_phi/phi.tsv"
     threads: 1
     resources:
-        mem_mb=500,
-        runtime=5,
+        mem_mb=LIGHT_JOB["mem_mb"],
+        runtime=LIGHT_JOB["runtime"],
     params:
         code=code("analysis/fluidized.py", "model/two_state.py", "io.py"),
     script:

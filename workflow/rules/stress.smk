@@ -33,8 +33,8 @@ rule make_stress_maps:
         "results/benchmarks/make_stress_maps/{case}_seed{seed}.tsv"
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=10,
+        mem_mb=series_analysis_job()["mem_mb"],
+        runtime=series_analysis_job()["runtime"],
     params:
         dem=section_json("dem"),
         maps=section_json("stress", "maps"),
@@ -56,8 +56,8 @@ rule make_map_statistics:
         "results/benchmarks/make_map_statistics/map_statistics.tsv"
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=10,
+        mem_mb=LIGHT_JOB["mem_mb"],
+        runtime=LIGHT_JOB["runtime"],
     params:
         statistics=section_json("stress", "statistics"),
         regimes=section_json("stress", "regimes"),
@@ -78,8 +78,8 @@ rule make_structure_auc:
         "results/benchmarks/make_structure_auc/structure.tsv"
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=5,
+        mem_mb=series_analysis_job()["mem_mb"],
+        runtime=series_analysis_job()["runtime"],
     params:
         statistics=section_json("stress", "statistics"),
         code=code(*STATISTICS_CODE),
@@ -98,8 +98,8 @@ rule make_force_chains:
         "results/benchmarks/make_force_chains/chains.tsv"
     threads: 1
     resources:
-        mem_mb=500,
-        runtime=5,
+        mem_mb=LIGHT_JOB["mem_mb"],
+        runtime=LIGHT_JOB["runtime"],
     params:
         dem=section_json("dem"),
         chains=section_json("stress", "chains"),
@@ -119,8 +119,8 @@ rule make_mean_map:
         "results/benchmarks/make_mean_map/mean_map.tsv"
     threads: 1
     resources:
-        mem_mb=500,
-        runtime=5,
+        mem_mb=LIGHT_JOB["mem_mb"],
+        runtime=LIGHT_JOB["runtime"],
     params:
         code=code(*MAPS_CODE),
     script:
@@ -140,8 +140,8 @@ rule plot_fig6_chains:
         "results/benchmarks/plot_fig6_chains/fig.tsv"
     threads: 1
     resources:
-        mem_mb=500,
-        runtime=5,
+        mem_mb=LIGHT_JOB["mem_mb"],
+        runtime=LIGHT_JOB["runtime"],
     params:
         code=code("figures/fig6_chains.py", *FIGURE),
     script:
@@ -160,8 +160,8 @@ rule plot_fig7_stats:
         "results/benchmarks/plot_fig7_stats/fig.tsv"
     threads: 1
     resources:
-        mem_mb=500,
-        runtime=5,
+        mem_mb=LIGHT_JOB["mem_mb"],
+        runtime=LIGHT_JOB["runtime"],
     params:
         code=code("figures/fig7_stats.py", "analysis/series.py:regime_statistics", *FIGURE),
     script:

@@ -15,8 +15,8 @@ rule export_state:
         "results/logs/export_state/{stem}.{fmt}.log",
     threads: 1
     resources:
-        mem_mb=500,
-        runtime=5,
+        mem_mb=LIGHT_JOB["mem_mb"],
+        runtime=LIGHT_JOB["runtime"],
     params:
         pulse="",
         code=code("export.py", "io.py"),
@@ -37,8 +37,8 @@ rule export_rest_state:
         "results/logs/export_rest_state/{stem}_pulse{pulse}.{fmt}.log",
     threads: 1
     resources:
-        mem_mb=500,
-        runtime=5,
+        mem_mb=LIGHT_JOB["mem_mb"],
+        runtime=LIGHT_JOB["runtime"],
     params:
         code=code("export.py", "io.py"),
     script:

@@ -1,0 +1,57 @@
+"""Scheduler requests: the grain-step ceilings in closed form, and the requests the README quotes for
+config/paper.yaml are the ones the rules get."""
+
+from pathlib import Path
+
+import pytest
+import yaml
+
+from grains import config as grains_config
+from grains import resources
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def load(name: str) -> dict:
+    with open(ROOT / "config" / name) as fh:
+        cfg = yaml.safe_load(fh)
+    grains_config.validate(cfg)
+    return cfg
+
+
+def test_grain_step_ceilings_in_closed_form():
+    cfg = load("config.yaml")  # 1,000 grains, dt 5e-4, T_on 2, rest.max_time 60, 20 pulses, 8 sweep steps
+    per_pulse = 1000 * (2.0 + 60.0) / 5e-4
+    assert resources.grain_steps(cfg, "single") == pytest.approx(per_pulse, rel=1e-12)
+    assert resources.grain_steps(cfg, "series") == pytest.approx(20 * per_pulse, rel=1e-12)
+    # 8 amplitudes up, 7 back down, 5 pulses each
+    assert resources.pulses_per_job(cfg, "sweep") == 5 * (2 * 8 - 1)
+    assert resources.grain_steps(cfg, "packing") == pytest.approx(1000 * 2 * 200.0 / 5e-4, rel=1e-12)
+
+
+def test_runtime_is_start_plus_safety_times_steps_over_throughput():
+    steps = 3.9e6 * 60 * 10  # ten minutes on one core
+    assert resources.runtime_min(steps, 1) == 2 + 15
+    # two threads at 0.8 efficiency: 10 / 1.6 min of work, x 1.5, rounded up
+    assert resources.runtime_min(steps, 2) == 2 + 10
+    assert resources.runtime_min(0.0, 1) == 2
+
+
+def test_memory_grows_with_grain_states():
+    assert resources.mem_mb(0, 0) == 1000
+    assert resources.mem_mb(7500, 201) == 1000 + 1508  # 2 x 0.5 kB x 7,500 x 201, rounded up
+
+
+def test_paper_requests_are_the_readme_numbers():
+    cfg = load("paper.yaml")
+    assert resources.dem_job(cfg, "series") == {"runtime": 333, "mem_mb": 2508}
+    assert resources.dem_job(cfg, "sweep")["runtime"] == 160
+    assert resources.dem_job(cfg, "packing")["runtime"] == 15
+    assert resources.dem_job(cfg, "single")["runtime"] == 4
+    assert resources.series_analysis_job(cfg) == {"runtime": 10, "mem_mb": 2508}
+    assert resources.light_job() == {"runtime": 3, "mem_mb": 1000}
+
+
+def test_unknown_stage_is_named():
+    with pytest.raises(ValueError, match="stage = 'burst'"):
+        resources.pulses_per_job(load("config.yaml"), "burst")
