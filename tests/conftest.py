@@ -1,9 +1,12 @@
 """Fixtures shared by all test folders."""
 
+import shutil
+
 import pytest
 
 from grains.dem.packing import RainParams, rainfall
 from grains.dem.params import BoxParams, DEMParams, GrainParams, RestCriterion
+from tests.workflow.tiny import ROOT, copy_repo, snakemake
 
 SMALL = DEMParams(grains=GrainParams(n=250), box=BoxParams(6.0, 6.0, 16.0))
 RAIN = RainParams(layer=5.0)
@@ -18,3 +21,13 @@ def settled():
     """A small packing rained and settled to static equilibrium (net forces < 1e-4 m g), built once
     per test session."""
     return rainfall(SMALL, RAIN, STRICT_REST, seed=7, threads=1)
+
+
+@pytest.fixture(scope="session")
+def tiny(tmp_path_factory):
+    """The tiny config run end to end once per test session, locally (under 3 minutes on 2 cores, numba
+    cache warm or not): the workflow tests and the SLURM test's reference."""
+    repo = copy_repo(tmp_path_factory.mktemp("tiny"), ROOT / "tests" / "tiny" / "config" / "config.yaml")
+    snakemake(repo)
+    yield repo
+    shutil.rmtree(repo, ignore_errors=True)

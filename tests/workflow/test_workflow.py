@@ -4,59 +4,19 @@ every figure is made, an unchanged rerun does nothing, and a changed parameter, 
 -R reruns exactly the jobs downstream of it. The copy keeps concurrent edits of the checkout out."""
 
 import os
-import re
 import shutil
 import subprocess
-import sys
 from pathlib import Path
 
 import pytest
 import xarray as xr
 
-ROOT = Path(__file__).resolve().parents[2]
-SNAKEMAKE = str(Path(sys.executable).with_name("snakemake"))
+from tests.workflow.tiny import NOTHING, ROOT, SNAKEMAKE, copy_repo, planned, snakemake
+
 FIGURES = ["fig1b_profiles", "fig2_packing", "fig3_unjamming", "fig4_intermittency", "fig5_hysteresis",
            "fig6_chains", "fig7_stats", "fig8_model", "fig_acoustic_forces", "fig_model_study", "fig_model_fit"]
-NOTHING = "Nothing to be done (all requested files are present and up to date)."
 
 pytestmark = pytest.mark.slow
-
-
-def copy_repo(dest: Path, config: Path) -> Path:
-    shutil.copy(ROOT / "Snakefile", dest / "Snakefile")
-    shutil.copytree(ROOT / "workflow", dest / "workflow", ignore=shutil.ignore_patterns("__pycache__"))
-    shutil.copytree(ROOT / "src" / "grains", dest / "src" / "grains", ignore=shutil.ignore_patterns("__pycache__"))
-    (dest / "config").mkdir()
-    shutil.copy(config, dest / "config" / "config.yaml")
-    return dest
-
-
-def snakemake(repo: Path, *args, check=True, timeout=600) -> str:
-    env = {**os.environ, "PYTHONPATH": str(repo / "src")}
-    out = subprocess.run([SNAKEMAKE, "--cores", "2", "--directory", str(repo), "--snakefile",
-                          str(repo / "Snakefile"), *args], capture_output=True, text=True, env=env,
-                         timeout=timeout)
-    text = out.stdout + out.stderr
-    if check and out.returncode != 0:
-        raise AssertionError(f"snakemake {' '.join(args)} failed ({out.returncode}):\n{text[-4000:]}")
-    return text
-
-
-def planned(text: str) -> dict[str, int]:
-    """The 'Job stats' table of a (dry) run: rule -> job count."""
-    if NOTHING in text:
-        return {}
-    block = text.split("Job stats:")[1].split("total")[0]
-    return {m.group(1): int(m.group(2)) for m in re.finditer(r"^(\w+)\s+(\d+)\s*$", block, re.M)}
-
-
-@pytest.fixture(scope="module")
-def tiny(tmp_path_factory):
-    """The tiny config run end to end once (under 3 minutes on 2 cores, numba cache warm or not)."""
-    repo = copy_repo(tmp_path_factory.mktemp("tiny"), ROOT / "tests" / "tiny" / "config" / "config.yaml")
-    snakemake(repo)
-    yield repo
-    shutil.rmtree(repo, ignore_errors=True)
 
 
 @pytest.mark.parametrize("config, expected", [

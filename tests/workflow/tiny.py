@@ -1,0 +1,45 @@
+"""Helpers that run the workflow on a private copy of the repository (Snakefile, workflow/, the package
+source and one config in a temporary folder, imported through PYTHONPATH): the copy keeps concurrent edits
+of the checkout out."""
+
+import os
+import re
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+SNAKEMAKE = str(Path(sys.executable).with_name("snakemake"))
+NOTHING = "Nothing to be done (all requested files are present and up to date)."
+
+
+def copy_repo(dest: Path, config: Path) -> Path:
+    """Snakefile, workflow/ (rules, scripts, profiles), the package source and config into dest."""
+    shutil.copy(ROOT / "Snakefile", dest / "Snakefile")
+    shutil.copytree(ROOT / "workflow", dest / "workflow", ignore=shutil.ignore_patterns("__pycache__"))
+    shutil.copytree(ROOT / "src" / "grains", dest / "src" / "grains",
+                    ignore=shutil.ignore_patterns("__pycache__"))
+    (dest / "config").mkdir()
+    shutil.copy(config, dest / "config" / "config.yaml")
+    return dest
+
+
+def snakemake(repo: Path, *args, check=True, timeout=600, env=None) -> str:
+    """Run Snakemake on the copy at repo (2 local cores) with args; env: extra environment variables."""
+    env = {**os.environ, "PYTHONPATH": str(repo / "src"), **(env or {})}
+    out = subprocess.run([SNAKEMAKE, "--cores", "2", "--directory", str(repo), "--snakefile",
+                          str(repo / "Snakefile"), *args], capture_output=True, text=True, env=env,
+                         timeout=timeout)
+    text = out.stdout + out.stderr
+    if check and out.returncode != 0:
+        raise AssertionError(f"snakemake {' '.join(args)} failed ({out.returncode}):\n{text[-4000:]}")
+    return text
+
+
+def planned(text: str) -> dict[str, int]:
+    """The 'Job stats' table of a (dry) run: rule -> job count."""
+    if NOTHING in text:
+        return {}
+    block = text.split("Job stats:")[1].split("total")[0]
+    return {m.group(1): int(m.group(2)) for m in re.finditer(r"^(\w+)\s+(\d+)\s*$", block, re.M)}
