@@ -1,5 +1,5 @@
 # Two entry points: `make run` (the default config end to end) and `make test`; `make test-slurm` runs
-# the tiny config through a single-node SLURM it starts (root, Debian; about 11 min on 2 cores).
+# the tiny config through a single-node SLURM it starts (root, Debian; 8-11 min on 2 shared cores).
 # All build .venv from environment.txt on first use; only python3 (>= 3.11) is needed.
 PY := .venv/bin/python
 VENV_STAMP := .venv/.installed
