@@ -55,7 +55,7 @@ tradeoff:
   open_dt_fraction: 0.3
   knobs:
     dt: {values: [1.25e-4, 2.5e-4, 1.0e-3, 2.0e-3, 4.0e-3], reference: 1.25e-4}
-    k_n: {values: [1.0e+3, 3.0e+3, 3.0e+4, 1.0e+5], reference: 1.0e+5}     # dt scaled as k_n^-1/2
+    k_n: {values: [3.0e+3, 3.0e+4, 1.0e+5], reference: 1.0e+5}   # dt scaled as k_n^-1/2; 1e3: overlap guard trips in the rain
     n: {values: [500, 2000], reference: 2000}                             # column height, L_z scaled
     L_x: {values: [4.0, 8.0], reference: 8.0}                              # L_y = 2 L_x, height kept
     skin: {values: [0.05, 0.1, 0.4, 0.8], reference: 0.2}

@@ -20,11 +20,11 @@ def collision_steps(cfg):
     return params.contact.collision_time(0.5) / params.numerics.dt
 
 
-@pytest.mark.parametrize("k_n", [1.0e3, 3.0e3, 3.0e4, 1.0e5])
+@pytest.mark.parametrize("k_n", [3.0e3, 3.0e4, 1.0e5])
 def test_stiffness_knob_keeps_the_steps_per_collision(k_n):
     """t_c scales as k_n^-1/2 (at fixed e), and so does dt: steps per collision stay those of the
     reference, up to the rounding of dt to a whole number of steps per frame (at most one in
-    frame / dt, i.e. 1 / 13 here)."""
+    frame / dt, i.e. 1 / 22 here)."""
     cfg = knobs.turned(DEFAULT, "k_n", k_n)
     ratio = collision_steps(cfg) / collision_steps(DEFAULT)
     assert 1.0 <= ratio < 1.0 + cfg["dem"]["numerics"]["dt"] / DEFAULT["pulses"]["frame"] + 1e-12

@@ -144,22 +144,25 @@ def test_killed_sweep_resumes_from_its_checkpoint_and_ends_bit_identical(tiny, t
     assert not list(checkpoints.rglob("checkpoint.nc"))
 
 
-def test_tradeoff_study_runs_on_demand_only(tiny):
-    """The speed/accuracy study is off the default target; asked for, it runs every setting, and the
-    skin knob changes no force: its packing observables equal the reference's exactly."""
+def test_tradeoff_study_runs_on_demand_only(tiny, tmp_path):
+    """The speed/accuracy study is off the default target; asked for (in a copy of the tiny run, which
+    other tests compare against), it runs every setting, and the skin knob changes no force: its
+    packing observables equal the reference's exactly."""
     assert NOTHING in snakemake(tiny, "-n")
-    snakemake(tiny, "tradeoff")
-    table = xr.load_dataset(tiny / "results" / "tradeoff" / "tradeoff.nc")
+    repo = tmp_path / "repo"
+    shutil.copytree(tiny, repo, symlinks=True)
+    snakemake(repo, "tradeoff")
+    table = xr.load_dataset(repo / "results" / "tradeoff" / "tradeoff.nc")
     skin = table.where(table.knob == "skin", drop=True)
     for q in ("phi_bulk", "Z_mean", "overlap_mean", "bottom_share"):
         assert (skin[f"{q}_error"].values == 0).all(), q
-    assert (tiny / "results" / "figures" / "fig_tradeoff.png").stat().st_size > 1000
-    assert NOTHING in snakemake(tiny, "-n", "tradeoff")
-    jobs = planned(snakemake(tiny, "-n", "-R", "tradeoff_collect", "tradeoff"))
+    assert (repo / "results" / "figures" / "fig_tradeoff.png").stat().st_size > 1000
+    assert NOTHING in snakemake(repo, "-n", "tradeoff")
+    jobs = planned(snakemake(repo, "-n", "-R", "tradeoff_collect", "tradeoff"))
     assert jobs == {"tradeoff_collect": 1, "plot_fig_tradeoff": 1, "tradeoff": 1}
 
 
 def test_default_tradeoff_plans_one_job_per_setting_and_amplitude(tmp_path):
     repo = copy_repo(tmp_path, ROOT / "config" / "config.yaml")
     jobs = planned(snakemake(repo, "-n", "tradeoff"))
-    assert jobs["tradeoff_packing"] == 20 and jobs["tradeoff_series"] == 14 * 5
+    assert jobs["tradeoff_packing"] == 19 and jobs["tradeoff_series"] == 14 * 5

@@ -38,6 +38,18 @@ def tradeoff_label_json(wildcards):
     return canonical(tradeoff_study.label(config, wildcards.setting))
 
 
+def tradeoff_job(stage, key):
+    """A request of one setting's DEM job (grains.resources), from that setting's scene: the series run
+    tradeoff.pulses.n_pulses pulses."""
+
+    def request(wildcards):
+        cfg = {**config, **tradeoff_study.setting_config(config, wildcards.setting)}
+        cfg["series"] = {**config["series"], "n_pulses": config["tradeoff"]["pulses"]["n_pulses"]}
+        return grains_resources.dem_job(cfg, stage)[key]
+
+    return request
+
+
 def tradeoff_packing_of(wildcards):
     setting = tradeoff_knobs.packing_setting(wildcards.setting, config["tradeoff"])
     return f"results/tradeoff/packing/{setting}.nc"
@@ -52,8 +64,8 @@ rule tradeoff_packing:
         "results/benchmarks/tradeoff_packing/{setting}.tsv"
     threads: config["execution"]["dem_threads"]
     resources:
-        mem_mb=1000,
-        runtime=60,
+        mem_mb=tradeoff_job("packing", "mem_mb"),
+        runtime=tradeoff_job("packing", "runtime"),
     params:
         setting=tradeoff_setting_json,
         label=tradeoff_label_json,
@@ -74,8 +86,8 @@ rule tradeoff_series:
         "results/benchmarks/tradeoff_series/{setting}_{amplitude}.tsv"
     threads: config["execution"]["dem_threads"]
     resources:
-        mem_mb=1000,
-        runtime=60,
+        mem_mb=tradeoff_job("series", "mem_mb"),
+        runtime=tradeoff_job("series", "runtime"),
     params:
         setting=tradeoff_setting_json,
         label=tradeoff_label_json,
@@ -101,8 +113,8 @@ rule tradeoff_collect:
         "results/benchmarks/tradeoff_collect/tradeoff.tsv"
     threads: 1
     resources:
-        mem_mb=2000,
-        runtime=10,
+        mem_mb=LIGHT_JOB["mem_mb"],
+        runtime=LIGHT_JOB["runtime"],
     params:
         config=lambda w: canonical({k: config[k] for k in ("dem", "packing", "pulses", "series", "tradeoff")}),
         code=code(*TRADEOFF_CODE, "tradeoff/knobs.py", "tradeoff/collision.py", "tradeoff/table.py",
@@ -124,8 +136,8 @@ rule plot_fig_tradeoff:
         "results/benchmarks/plot_fig_tradeoff/fig.tsv"
     threads: 1
     resources:
-        mem_mb=500,
-        runtime=5,
+        mem_mb=LIGHT_JOB["mem_mb"],
+        runtime=LIGHT_JOB["runtime"],
     params:
         code=code("figures/fig_tradeoff.py", *FIGURE),
     script:
