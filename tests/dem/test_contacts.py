@@ -5,6 +5,7 @@ import math
 import numpy as np
 import pytest
 
+from grains.dem import forces
 from grains.dem.contacts import contact_force
 from grains.dem.params import ContactParams
 
@@ -137,11 +138,37 @@ def test_rigidly_rotating_pair_keeps_its_spring(axis):
     for s in range(1, steps + 1):
         n = _rotation(omega, np.linalg.norm(omega) * s * dt) @ n0
         dv = np.cross(omega, dist * n)
-        contact_force(xi, 0, n[0], n[1], n[2], delta, l_i, l_j, dv[0], dv[1], dv[2],
-                      *omega, *omega, dt, K_N, 0.0, c.k_tangential, 0.0, c.mu)
+        xi[0] = contact_force(*xi[0], n[0], n[1], n[2], delta, l_i, l_j, dv[0], dv[1], dv[2],
+                              *omega, *omega, dt, K_N, 0.0, c.k_tangential, 0.0, c.mu)[7:]
     spring = xi[0]
     assert abs(np.dot(spring, n)) <= 1e-12 * np.linalg.norm(xi0)
     assert np.linalg.norm(spring) == pytest.approx(np.linalg.norm(xi0), rel=1e-12)
     expected = _rotation(omega, np.linalg.norm(omega) * steps * dt) @ xi0
     angle = math.acos(min(1.0, np.dot(spring, expected) / np.dot(xi0, xi0)))
     assert angle < 1e-3
+
+
+def test_a_contact_gets_the_same_result_in_any_place_of_a_batch():
+    """The contact law runs on batches, several contacts per instruction with a one-at-a-time
+    remainder: a contact's force, torques, spring and overlap must not depend on where it sits
+    (otherwise a rebuilt list, which places contacts differently, would change a run). Random
+    contacts, each alone in a batch and in every place of a full one: bit-identical."""
+    rng = np.random.default_rng(7)
+    full = np.zeros(forces.ROWS * forces.CHUNK)
+    rows = full.reshape(forces.ROWS, forces.CHUNK)
+    rows[forces.D0:forces.D2 + 1] = rng.uniform(-1.0, 1.0, (3, forces.CHUNK))
+    rows[[forces.R_I, forces.R_J]] = rng.uniform(0.4, 0.6, (2, forces.CHUNK))
+    rows[forces.DV0:forces.WJ2 + 1] = rng.normal(0.0, 1.0, (9, forces.CHUNK))
+    rows[forces.ETA] = rng.uniform(1.0, 10.0, forces.CHUNK)
+    rows[forces.XI0:forces.XI2 + 1] = rng.normal(0.0, 1e-3, (3, forces.CHUNK))
+    c = ContactParams(k_n=K_N, e=E, mu=0.3)
+    law = (5.0e-4, c.k_n, c.k_tangential, c.damping_t, c.mu)
+    alone = []
+    for k in range(forces.CHUNK):
+        one = np.zeros_like(full)
+        one.reshape(forces.ROWS, forces.CHUNK)[:, 0] = rows[:, k]
+        forces.contact_batch(one, 1, *law)
+        alone.append(one.reshape(forces.ROWS, forces.CHUNK)[:, 0].copy())
+    forces.contact_batch(full, forces.CHUNK, *law)
+    assert np.all(np.isfinite(rows))
+    assert np.array_equal(rows.T.view(np.int64), np.array(alone).view(np.int64))

@@ -39,8 +39,9 @@ def normal_force(delta, v_n, k_n, eta_n):
 
 
 @njit(**INLINE)
-def tangential_force(xi, p, n0, n1, n2, t0, t1, t2, twist, dt, k_t, eta_t, mu, f_n):
-    """Cundall spring with history; updates the spring xi[p, :] in place, returns F_t on i [m g].
+def tangential_force(x0, x1, x2, n0, n1, n2, t0, t1, t2, twist, dt, k_t, eta_t, mu, f_n):
+    """Cundall spring with history: from the spring (x0, x1, x2) of the last step, returns F_t on i
+    [m g] and the new spring, (F0, F1, F2, xi0, xi1, xi2).
 
     1. carry the spring into the current tangent plane: remove its normal part, turn it about n by
        the mean spin of the two bodies about n (twist [1], an angle), and restore its length, so a
@@ -51,9 +52,6 @@ def tangential_force(xi, p, n0, n1, n2, t0, t1, t2, twist, dt, k_t, eta_t, mu, f
 
     xi [d]; n unit normal; k_t [m g / d]; eta_t [m sqrt(g/d)]; mu [1]; f_n [m g].
     """
-    x0 = xi[p, 0]
-    x1 = xi[p, 1]
-    x2 = xi[p, 2]
     length2 = x0 * x0 + x1 * x1 + x2 * x2
     if length2 > 0.0:
         s = x0 * n0 + x1 * n1 + x2 * n2
@@ -90,19 +88,18 @@ def tangential_force(xi, p, n0, n1, n2, t0, t1, t2, twist, dt, k_t, eta_t, mu, f
         x0 = -(f0 + eta_t * t0) / k_t
         x1 = -(f1 + eta_t * t1) / k_t
         x2 = -(f2 + eta_t * t2) / k_t
-    xi[p, 0] = x0
-    xi[p, 1] = x1
-    xi[p, 2] = x2
-    return f0, f1, f2
+    return f0, f1, f2, x0, x1, x2
 
 
 @njit(**INLINE)
-def contact_force(xi, p, n0, n1, n2, delta, l_i, l_j, dv0, dv1, dv2, wi0, wi1, wi2, wj0, wj1, wj2,
+def contact_force(x0, x1, x2, n0, n1, n2, delta, l_i, l_j, dv0, dv1, dv2, wi0, wi1, wi2, wj0, wj1, wj2,
                   dt, k_n, eta_n, k_t, eta_t, mu):
-    """Total force on i (normal + tangential) and the moment arm product c = n x F_t.
+    """Total force on i (normal + tangential), the moment arm product c = n x F_t, and the new
+    tangential spring, from the spring (x0, x1, x2) [d] of the last step.
 
     dv = v_i - v_j [sqrt(g d)]; w_i, w_j spins [sqrt(g/d)] (zero for a wall); l_i, l_j levers [d].
-    Returns (F_n, F0, F1, F2, c0, c1, c2): torque on i is -l_i c, on j it is -l_j c  [m g d].
+    Returns (F_n, F0, F1, F2, c0, c1, c2, xi0, xi1, xi2): torque on i is -l_i c, on j it is -l_j c
+    [m g d]. A pure function: the batch kernel of grains.dem.forces vectorizes it.
     """
     a0 = l_i * wi0 + l_j * wj0
     a1 = l_i * wi1 + l_j * wj1
@@ -116,8 +113,8 @@ def contact_force(xi, p, n0, n1, n2, delta, l_i, l_j, dv0, dv1, dv2, wi0, wi1, w
     t2 = u2 - v_n * n2
     f_n = normal_force(delta, v_n, k_n, eta_n)
     twist = 0.5 * dt * ((wi0 + wj0) * n0 + (wi1 + wj1) * n1 + (wi2 + wj2) * n2)
-    g0, g1, g2 = tangential_force(xi, p, n0, n1, n2, t0, t1, t2, twist, dt, k_t, eta_t, mu, f_n)
+    g0, g1, g2, x0, x1, x2 = tangential_force(x0, x1, x2, n0, n1, n2, t0, t1, t2, twist, dt, k_t, eta_t, mu, f_n)
     c0 = n1 * g2 - n2 * g1
     c1 = n2 * g0 - n0 * g2
     c2 = n0 * g1 - n1 * g0
-    return f_n, f_n * n0 + g0, f_n * n1 + g1, f_n * n2 + g2, c0, c1, c2
+    return f_n, f_n * n0 + g0, f_n * n1 + g1, f_n * n2 + g2, c0, c1, c2, x0, x1, x2

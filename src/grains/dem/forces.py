@@ -1,17 +1,20 @@
-"""Force kernel: every contact force and body force on every grain, summed in a fixed order.
+"""Force kernels: every contact force and body force on every grain, summed in a fixed order.
 
-Each grain i owns the pairs (i, j > i) of its half list: its thread computes them once, adds
-them to i, and stores the force and the torque on j in the pair's slot. A second pass adds to
-each grain the pairs in which it is the second member, in increasing order of the first member.
-Every grain's sum therefore has one order (body, walls 0-5, partners above, partners below),
-whatever the thread count and the rebuild history.
+Two passes per step. ``pair_forces`` runs the contact law once on every touching pair (i, j > i)
+of the half list, in batches the compiler vectorizes, and stores in the pair's slot the force on
+i and the torques on i and on j. ``body_and_walls`` and ``add_pairs`` then sum, for one grain, its
+body forces, walls 0-5, the pairs in which it is the first member (partners above, increasing j)
+and those in which it is the second (partners below, increasing i). Every grain's sum therefore
+has one order (body, walls, partners above, partners below), and every contact one result
+(batches hold whole contacts), whatever the thread count and the rebuild history.
 """
 
 import math
 
+import numpy as np
 from numba import njit, prange
 
-from grains.dem._jit import KERNEL
+from grains.dem._jit import INLINE, KERNEL
 from grains.dem.body_forces import focused_force, weight
 from grains.dem.contacts import contact_force
 from grains.dem.walls import N_WALLS, wall_gap
@@ -23,112 +26,216 @@ OUTSIDE_BOX = 2
 OVERLAP = 3
 COINCIDENT = 4
 
+BLOCK = 64      # grains per work item of pair_forces: a block's pairs are one contiguous slice
+
+
+# A batch of the contact law: row k of contact c at k * CHUNK + c, so that every row is a
+# contiguous run at a fixed distance from the others (the compiler vectorizes contact_batch).
+CHUNK = 128
+(D0, D1, D2, R_I, R_J, DV0, DV1, DV2, WI0, WI1, WI2, WJ0, WJ1, WJ2, ETA, XI0, XI1, XI2,   # inputs
+ F0, F1, F2, TI0, TI1, TI2, TJ0, TJ1, TJ2, DELTA) = range(28)                           # outputs
+ROWS = 28
+
+
+@njit(**INLINE)
+def at(row, c):
+    """Index of contact c's entry in row ``row`` of a batch."""
+    return row * CHUNK + c
+
+
+@njit(**INLINE)
+def _release(p, xi, pf, pti, ptj):
+    """Forget the spring of pair p and zero its stored force and torques (it stopped touching)."""
+    for a in range(3):
+        xi[p, a] = 0.0
+        pf[p, a] = 0.0
+        pti[p, a] = 0.0
+        ptj[p, a] = 0.0
+
 
 @njit(parallel=True, **KERNEL)
-def compute_forces(x, v, w, r, m, f, tq, status,
-                   start, partner, xi, touch, eta_pair, pf, ptj,
-                   wxi, wf, wmask, eta_wall,
-                   lower, upper, dt, k_n, k_t, damping_t, mu, gravity,
-                   F, sx, sy, sz, max_overlap):
-    """Forces f and torques tq on every grain from body forces, walls and the pairs it owns.
+def pair_forces(x, v, w, r, start, first, partner, reach, eta_pair, xi, touch, pf, pti, ptj, contact,
+                status, dt, k_n, k_t, damping_t, mu, max_overlap):
+    """Force on i (pf) and torques on i (pti) and j (ptj) of every touching listed pair.
 
-    Updates the tangential springs xi (pairs) and wxi (grain-wall, row 6 i + k) in place, stores
-    per-pair force on i (pf) and torque on j (ptj), and per grain-wall force on the grain (wf).
+    Per block of grains, a first sweep marks the pairs whose surfaces overlap (touch), releases
+    those that stopped touching, and lists the touching ones in ``contact`` without a branch per
+    pair; then, CHUNK contacts at a time, their inputs are copied into a batch, the contact law
+    runs on the batch (``contact_batch``) and its results are copied back to the pairs' slots.
+    first[p], partner[p]: the pair's grains; reach[p] = r_i + r_j [d]; xi updated in place.
     Flags status[i] on an overlap beyond max_overlap x the smaller radius or coincident centres.
     """
-    n = x.shape[0]
-    for i in prange(n):
-        xi0 = x[i, 0]
-        xi1 = x[i, 1]
-        xi2 = x[i, 2]
-        f0 = 0.0
-        f1 = 0.0
-        f2 = weight(m[i], gravity)
-        if F != 0.0:
-            f2 += focused_force(xi0, xi1, xi2, F, sx, sy, sz)
-        t0 = 0.0
-        t1 = 0.0
-        t2 = 0.0
-        ri = r[i]
-        mask = wmask[i]
-        for k in range(N_WALLS):
-            axis = k >> 1
-            q = N_WALLS * i + k
-            gap, sign = wall_gap(x[i, axis], lower[axis], upper[axis], k & 1)
-            if gap < ri:
-                delta = ri - gap
-                if delta > max_overlap * ri:
-                    status[i] = OVERLAP
-                n0 = sign if axis == 0 else 0.0
-                n1 = sign if axis == 1 else 0.0
-                n2 = sign if axis == 2 else 0.0
-                eta_n = eta_wall[i]
-                _, g0, g1, g2, c0, c1, c2 = contact_force(
-                    wxi, q, n0, n1, n2, delta, gap, 0.0, v[i, 0], v[i, 1], v[i, 2],
-                    w[i, 0], w[i, 1], w[i, 2], 0.0, 0.0, 0.0, dt, k_n, eta_n, k_t, damping_t * eta_n, mu)
-                wf[q, 0] = g0
-                wf[q, 1] = g1
-                wf[q, 2] = g2
-                f0 += g0
-                f1 += g1
-                f2 += g2
-                t0 -= gap * c0
-                t1 -= gap * c1
-                t2 -= gap * c2
-                mask |= 1 << k
-            elif mask & (1 << k):
-                mask &= ~(1 << k)
-                for a in range(3):
-                    wxi[q, a] = 0.0
-                    wf[q, a] = 0.0
-        wmask[i] = mask
-        for p in range(start[i], start[i + 1]):
+    n = start.shape[0] - 1
+    for b in prange((n + BLOCK - 1) // BLOCK):
+        lo = start[b * BLOCK]
+        hi = start[min(n, (b + 1) * BLOCK)]
+        k = lo
+        for p in range(lo, hi):
+            i = first[p]
             j = partner[p]
-            d0 = xi0 - x[j, 0]
-            d1 = xi1 - x[j, 1]
-            d2 = xi2 - x[j, 2]
-            r2 = d0 * d0 + d1 * d1 + d2 * d2
-            reach = ri + r[j]
-            if r2 < reach * reach:
-                if r2 == 0.0:
-                    status[i] = COINCIDENT
-                    continue
-                dist = math.sqrt(r2)
-                n0 = d0 / dist
-                n1 = d1 / dist
-                n2 = d2 / dist
-                delta = reach - dist
-                if delta > max_overlap * min(ri, r[j]):
-                    status[i] = OVERLAP
-                l_i = ri - 0.5 * delta
-                l_j = r[j] - 0.5 * delta
-                eta_n = eta_pair[p]
-                _, g0, g1, g2, c0, c1, c2 = contact_force(
-                    xi, p, n0, n1, n2, delta, l_i, l_j,
-                    v[i, 0] - v[j, 0], v[i, 1] - v[j, 1], v[i, 2] - v[j, 2],
-                    w[i, 0], w[i, 1], w[i, 2], w[j, 0], w[j, 1], w[j, 2],
-                    dt, k_n, eta_n, k_t, damping_t * eta_n, mu)
-                pf[p, 0] = g0
-                pf[p, 1] = g1
-                pf[p, 2] = g2
-                ptj[p, 0] = -l_j * c0
-                ptj[p, 1] = -l_j * c1
-                ptj[p, 2] = -l_j * c2
-                f0 += g0
-                f1 += g1
-                f2 += g2
-                t0 -= l_i * c0
-                t1 -= l_i * c1
-                t2 -= l_i * c2
-                touch[p] = 1
-            elif touch[p]:
-                touch[p] = 0
-                xi[p, 0] = 0.0
-                xi[p, 1] = 0.0
-                xi[p, 2] = 0.0
-        f[i, 0] = f0
-        f[i, 1] = f1
-        f[i, 2] = f2
-        tq[i, 0] = t0
-        tq[i, 1] = t1
-        tq[i, 2] = t2
+            d0 = x[i, 0] - x[j, 0]
+            d1 = x[i, 1] - x[j, 1]
+            d2 = x[i, 2] - x[j, 2]
+            now = d0 * d0 + d1 * d1 + d2 * d2 < reach[p] * reach[p]
+            if touch[p] > now:
+                _release(p, xi, pf, pti, ptj)
+            touch[p] = now
+            contact[k] = p
+            k += now
+        batch = np.empty(ROWS * CHUNK)
+        for q0 in range(lo, k, CHUNK):
+            count = min(CHUNK, k - q0)
+            for c in range(count):
+                _stage(batch, c, contact[q0 + c], x, v, w, r, first, partner, eta_pair, xi)
+            contact_batch(batch, count, dt, k_n, k_t, damping_t, mu)
+            for c in range(count):
+                p = contact[q0 + c]
+                for a in range(3):
+                    xi[p, a] = batch[at(XI0 + a, c)]
+                    pf[p, a] = batch[at(F0 + a, c)]
+                    pti[p, a] = batch[at(TI0 + a, c)]
+                    ptj[p, a] = batch[at(TJ0 + a, c)]
+                _check(batch, c, first[p], status, max_overlap)
+
+
+@njit(**INLINE)
+def _stage(batch, c, p, x, v, w, r, first, partner, eta_pair, xi):
+    """Copy the inputs of pair p's contact law into entry c of the batch."""
+    i = first[p]
+    j = partner[p]
+    for a in range(3):
+        batch[at(D0 + a, c)] = x[i, a] - x[j, a]
+        batch[at(DV0 + a, c)] = v[i, a] - v[j, a]
+        batch[at(WI0 + a, c)] = w[i, a]
+        batch[at(WJ0 + a, c)] = w[j, a]
+        batch[at(XI0 + a, c)] = xi[p, a]
+    batch[at(R_I, c)] = r[i]
+    batch[at(R_J, c)] = r[j]
+    batch[at(ETA, c)] = eta_pair[p]
+
+
+@njit(**INLINE)
+def _check(batch, c, i, status, max_overlap):
+    """Flag status[i] if contact c of the batch overlaps by more than max_overlap x the smaller
+    radius, or if its centres coincide (then its normal is undefined and its results NaN)."""
+    if batch[at(DELTA, c)] > max_overlap * min(batch[at(R_I, c)], batch[at(R_J, c)]):
+        status[i] = OVERLAP
+    if batch[at(D0, c)] == 0.0 and batch[at(D1, c)] == 0.0 and batch[at(D2, c)] == 0.0:
+        status[i] = COINCIDENT
+
+
+@njit(**KERNEL)
+def contact_batch(batch, count, dt, k_n, k_t, damping_t, mu):
+    """The contact law (grains.dem.contacts.contact_force) on the first ``count`` contacts of a
+    batch: geometry (normal, overlap, levers) from the centre distance and radii, then force on i,
+    torques on i and j, new spring (in place) and overlap. No branch the compiler cannot turn into
+    a select: the loop runs several contacts per instruction."""
+    for c in range(count):
+        d0 = batch[at(D0, c)]
+        d1 = batch[at(D1, c)]
+        d2 = batch[at(D2, c)]
+        r_i = batch[at(R_I, c)]
+        r_j = batch[at(R_J, c)]
+        dist = math.sqrt(d0 * d0 + d1 * d1 + d2 * d2)
+        delta = r_i + r_j - dist
+        l_i = r_i - 0.5 * delta
+        l_j = r_j - 0.5 * delta
+        eta_n = batch[at(ETA, c)]
+        _, g0, g1, g2, c0, c1, c2, x0, x1, x2 = contact_force(
+            batch[at(XI0, c)], batch[at(XI1, c)], batch[at(XI2, c)], d0 / dist, d1 / dist, d2 / dist,
+            delta, l_i, l_j, batch[at(DV0, c)], batch[at(DV1, c)], batch[at(DV2, c)],
+            batch[at(WI0, c)], batch[at(WI1, c)], batch[at(WI2, c)],
+            batch[at(WJ0, c)], batch[at(WJ1, c)], batch[at(WJ2, c)],
+            dt, k_n, eta_n, k_t, damping_t * eta_n, mu)
+        batch[at(XI0, c)] = x0
+        batch[at(XI1, c)] = x1
+        batch[at(XI2, c)] = x2
+        batch[at(F0, c)] = g0
+        batch[at(F1, c)] = g1
+        batch[at(F2, c)] = g2
+        batch[at(TI0, c)] = -l_i * c0
+        batch[at(TI1, c)] = -l_i * c1
+        batch[at(TI2, c)] = -l_i * c2
+        batch[at(TJ0, c)] = -l_j * c0
+        batch[at(TJ1, c)] = -l_j * c1
+        batch[at(TJ2, c)] = -l_j * c2
+        batch[at(DELTA, c)] = delta
+
+
+@njit(**INLINE)
+def body_and_walls(i, x, v, w, r, m, status, wxi, wf, wmask, eta_wall, lower, upper,
+                   dt, k_n, k_t, damping_t, mu, gravity, F, sx, sy, sz, max_overlap):
+    """Force and torque on grain i from its body forces, then walls 0-5: (f0, f1, f2, t0, t1, t2)
+    [m g], [m g d].
+
+    Runs the contact law of each touching wall: updates its spring wxi (row 6 i + k) and its force
+    wf in place. Flags status[i] on a wall overlap beyond max_overlap x the radius.
+    """
+    xi0 = x[i, 0]
+    xi1 = x[i, 1]
+    xi2 = x[i, 2]
+    f0 = 0.0
+    f1 = 0.0
+    f2 = weight(m[i], gravity)
+    if F != 0.0:
+        f2 += focused_force(xi0, xi1, xi2, F, sx, sy, sz)
+    t0 = 0.0
+    t1 = 0.0
+    t2 = 0.0
+    ri = r[i]
+    mask = wmask[i]
+    for k in range(N_WALLS):
+        axis = k >> 1
+        q = N_WALLS * i + k
+        gap, sign = wall_gap(x[i, axis], lower[axis], upper[axis], k & 1)
+        if gap < ri:
+            delta = ri - gap
+            if delta > max_overlap * ri:
+                status[i] = OVERLAP
+            n0 = sign if axis == 0 else 0.0
+            n1 = sign if axis == 1 else 0.0
+            n2 = sign if axis == 2 else 0.0
+            eta_n = eta_wall[i]
+            _, g0, g1, g2, c0, c1, c2, wxi[q, 0], wxi[q, 1], wxi[q, 2] = contact_force(
+                wxi[q, 0], wxi[q, 1], wxi[q, 2], n0, n1, n2, delta, gap, 0.0, v[i, 0], v[i, 1], v[i, 2],
+                w[i, 0], w[i, 1], w[i, 2], 0.0, 0.0, 0.0, dt, k_n, eta_n, k_t, damping_t * eta_n, mu)
+            wf[q, 0] = g0
+            wf[q, 1] = g1
+            wf[q, 2] = g2
+            f0 += g0
+            f1 += g1
+            f2 += g2
+            t0 -= gap * c0
+            t1 -= gap * c1
+            t2 -= gap * c2
+            mask |= 1 << k
+        elif mask & (1 << k):
+            mask &= ~(1 << k)
+            for a in range(3):
+                wxi[q, a] = 0.0
+                wf[q, a] = 0.0
+    wmask[i] = mask
+    return f0, f1, f2, t0, t1, t2
+
+
+@njit(**INLINE)
+def add_pairs(i, start, tstart, tpair, pf, pti, ptj, f0, f1, f2, t0, t1, t2):
+    """Add to the force (f0, f1, f2) and torque (t0, t1, t2) on grain i the stored pairs above i
+    (increasing j), then below i (increasing first member). A pair not touching stores zeros, so
+    every listed pair is added, without a branch."""
+    for p in range(start[i], start[i + 1]):
+        f0 += pf[p, 0]
+        f1 += pf[p, 1]
+        f2 += pf[p, 2]
+        t0 += pti[p, 0]
+        t1 += pti[p, 1]
+        t2 += pti[p, 2]
+    for q in range(tstart[i], tstart[i + 1]):
+        p = tpair[q]
+        f0 -= pf[p, 0]
+        f1 -= pf[p, 1]
+        f2 -= pf[p, 2]
+        t0 += ptj[p, 0]
+        t1 += ptj[p, 1]
+        t2 += ptj[p, 2]
+    return f0, f1, f2, t0, t1, t2

@@ -2,8 +2,8 @@
 
 One step (dt [sqrt(d/g)]):
     v += dt/2 f/m,  w += dt/2 tq/I,  x += dt v        (drift; checks NaN, box, list validity)
-    f, tq = forces(x, v_half, w_half)                 (grains.dem.forces)
-    v += dt/2 f/m,  w += dt/2 tq/I                    (kick; adds the pairs owned by lower grains)
+    pair forces(x, v_half, w_half)                    (grains.dem.forces, once per touching pair)
+    f, tq = sums per grain;  v += dt/2 f/m,  w += dt/2 tq/I   (body, walls, pairs; kick)
 
 The compiled loop returns to Python only when the neighbour list must be rebuilt, when a guard
 trips, or when the requested steps are done; the driver rebuilds, explains errors, counts costs.
@@ -66,19 +66,26 @@ def drift(x, v, w, f, tq, inv_m, inv_I, x_ref, status, lower, upper, dt):
 
 
 @njit(parallel=True, **KERNEL)
-def gather_and_kick(v, w, f, tq, inv_m, inv_I, status, tstart, tpair, touch, pf, ptj, dt):
-    """Add to each grain the pairs it is the second member of, then the second half kick; returns
-    the number of grains flagged by the force kernel."""
+def force_and_kick(x, v, w, r, m, f, tq, inv_m, inv_I, status, start, tstart, tpair, pf, pti, ptj,
+                   wxi, wf, wmask, eta_wall, lower, upper, dt, k_n, k_t, damping_t, mu, gravity,
+                   F, sx, sy, sz, max_overlap):
+    """Total force and torque on each grain (body, walls, stored pairs: grains.dem.forces), then the
+    second half kick; returns the number of grains flagged by the force kernels."""
     n = v.shape[0]
     h = 0.5 * dt
     bad = 0
     for g in prange(n):
-        for q in range(tstart[g], tstart[g + 1]):
-            p = tpair[q]
-            if touch[p]:
-                for a in range(3):
-                    f[g, a] -= pf[p, a]
-                    tq[g, a] += ptj[p, a]
+        f0, f1, f2, t0, t1, t2 = _forces.body_and_walls(
+            g, x, v, w, r, m, status, wxi, wf, wmask, eta_wall, lower, upper, dt, k_n, k_t, damping_t, mu,
+            gravity, F, sx, sy, sz, max_overlap)
+        f0, f1, f2, t0, t1, t2 = _forces.add_pairs(g, start, tstart, tpair, pf, pti, ptj,
+                                                   f0, f1, f2, t0, t1, t2)
+        f[g, 0] = f0
+        f[g, 1] = f1
+        f[g, 2] = f2
+        tq[g, 0] = t0
+        tq[g, 1] = t1
+        tq[g, 2] = t2
         for a in range(3):
             v[g, a] += h * f[g, a] * inv_m[g]
             w[g, a] += h * tq[g, a] * inv_I[g]
@@ -89,7 +96,7 @@ def gather_and_kick(v, w, f, tq, inv_m, inv_I, status, tstart, tpair, touch, pf,
 
 @njit(**KERNEL)
 def run_steps(n_steps, resume, x, v, w, r, m, inv_m, inv_I, f, tq, x_ref, status,
-              start, partner, xi, touch, eta_pair, pf, ptj, tstart, tpair,
+              start, first, partner, reach, xi, touch, eta_pair, pf, pti, ptj, contact, tstart, tpair,
               wxi, wf, wmask, eta_wall, lower, upper, dt, half_skin2,
               k_n, k_t, damping_t, mu, gravity, F, sx, sy, sz, max_overlap):
     """Advance up to n_steps; returns (DONE | REBUILD | FAILED, steps completed).
@@ -104,10 +111,11 @@ def run_steps(n_steps, resume, x, v, w, r, m, inv_m, inv_I, f, tq, x_ref, status
                 return FAILED_DRIFT, s
             if max_disp2 > half_skin2:
                 return REBUILD, s
-        _forces.compute_forces(x, v, w, r, m, f, tq, status, start, partner, xi, touch, eta_pair, pf, ptj,
-                               wxi, wf, wmask, eta_wall, lower, upper, dt, k_n, k_t, damping_t, mu, gravity,
-                               F, sx, sy, sz, max_overlap)
-        bad = gather_and_kick(v, w, f, tq, inv_m, inv_I, status, tstart, tpair, touch, pf, ptj, dt)
+        _forces.pair_forces(x, v, w, r, start, first, partner, reach, eta_pair, xi, touch, pf, pti, ptj,
+                            contact, status, dt, k_n, k_t, damping_t, mu, max_overlap)
+        bad = force_and_kick(x, v, w, r, m, f, tq, inv_m, inv_I, status, start, tstart, tpair, pf,
+                             pti, ptj, wxi, wf, wmask, eta_wall, lower, upper, dt, k_n, k_t,
+                             damping_t, mu, gravity, F, sx, sy, sz, max_overlap)
         if bad > 0:
             return FAILED, s + 1
     return DONE, n_steps
@@ -209,10 +217,12 @@ class Simulation:
                                                        start, partner)
         self.start, self.partner = start, partner
         self.tstart, self.tpair = neighbours.transpose(start, partner)
-        self.eta_pair = neighbours.pair_damping(start, partner, self.m, self.params.contact.k_n,
-                                                restitution_log_factor(self.params.contact.e))
+        self.first, self.reach, self.eta_pair = neighbours.pair_constants(
+            start, partner, self.r, self.m, self.params.contact.k_n, restitution_log_factor(self.params.contact.e))
         self.pf = np.zeros((len(partner), 3))      # filled for touching pairs by the next force evaluation
+        self.pti = np.zeros((len(partner), 3))
         self.ptj = np.zeros((len(partner), 3))
+        self.contact = np.empty(len(partner), np.int64)
         self.x_ref = self.x.copy()
         if count:
             self.cost["rebuilds"] += 1
@@ -229,8 +239,9 @@ class Simulation:
         while done < n_steps:
             code, steps = run_steps(
                 n_steps - done, resume, self.x, self.v, self.w, self.r, self.m, self.inv_m, self.inv_I,
-                self.f, self.tq, self.x_ref, self.status, self.start, self.partner, self.xi, self.touch,
-                self.eta_pair, self.pf, self.ptj, self.tstart, self.tpair, self.wxi, self.wf, self.wmask,
+                self.f, self.tq, self.x_ref, self.status, self.start, self.first, self.partner, self.reach,
+                self.xi, self.touch, self.eta_pair, self.pf, self.pti, self.ptj, self.contact, self.tstart,
+                self.tpair, self.wxi, self.wf, self.wmask,
                 self.eta_wall, self.lower, self.upper, nm.dt, half_skin2, c.k_n, c.k_tangential,
                 c.damping_t, c.mu, nm.gravity, float(self.F), fc.sigma_x, fc.sigma_y, fc.sigma_z,
                 nm.max_overlap)

@@ -13,6 +13,7 @@ import numpy as np
 from numba import njit, prange
 
 from grains.dem._jit import EXACT
+from grains.dem.contacts import normal_damping
 
 
 @njit(**EXACT)
@@ -151,13 +152,20 @@ def transpose(start, partner):
 
 
 @njit(parallel=True, **EXACT)
-def pair_damping(start, partner, m, k_n, beta):
-    """eta_n of each listed pair from its effective mass m_i m_j / (m_i + m_j)  [m sqrt(g/d)]."""
+def pair_constants(start, partner, r, m, k_n, beta):
+    """What the force kernel needs of each listed pair between rebuilds: (first, reach, eta_n).
+
+    first: the pair's first grain i; reach = r_i + r_j [d]; eta_n the dashpot from the effective
+    mass m_i m_j / (m_i + m_j) [m sqrt(g/d)] (grains.dem.contacts.normal_damping).
+    """
     n = start.shape[0] - 1
+    first = np.empty(partner.shape[0], np.int64)
+    reach = np.empty(partner.shape[0])
     eta = np.empty(partner.shape[0])
     for i in prange(n):
         for p in range(start[i], start[i + 1]):
             j = partner[p]
-            m_eff = m[i] * m[j] / (m[i] + m[j])
-            eta[p] = 2.0 * beta * np.sqrt(m_eff * k_n)
-    return eta
+            first[p] = i
+            reach[p] = r[i] + r[j]
+            eta[p] = normal_damping(k_n, m[i] * m[j] / (m[i] + m[j]), beta)
+    return first, reach, eta
