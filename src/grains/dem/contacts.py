@@ -113,7 +113,8 @@ def contact_force(x0, x1, x2, n0, n1, n2, delta, l_i, l_j, dv0, dv1, dv2, wi0, w
     t2 = u2 - v_n * n2
     f_n = normal_force(delta, v_n, k_n, eta_n)
     twist = 0.5 * dt * ((wi0 + wj0) * n0 + (wi1 + wj1) * n1 + (wi2 + wj2) * n2)
-    g0, g1, g2, x0, x1, x2 = tangential_force(x0, x1, x2, n0, n1, n2, t0, t1, t2, twist, dt, k_t, eta_t, mu, f_n)
+    g0, g1, g2, x0, x1, x2 = tangential_force(x0, x1, x2, n0, n1, n2, t0, t1, t2, twist, dt, k_t, eta_t,
+                                              mu, f_n)
     c0 = n1 * g2 - n2 * g1
     c1 = n2 * g0 - n0 * g2
     c2 = n0 * g1 - n1 * g0

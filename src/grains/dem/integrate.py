@@ -217,8 +217,9 @@ class Simulation:
                                                        start, partner)
         self.start, self.partner = start, partner
         self.tstart, self.tpair = neighbours.transpose(start, partner)
-        self.first, self.reach, self.eta_pair = neighbours.pair_constants(
-            start, partner, self.r, self.m, self.params.contact.k_n, restitution_log_factor(self.params.contact.e))
+        beta = restitution_log_factor(self.params.contact.e)
+        self.first, self.reach, self.eta_pair = neighbours.pair_constants(start, partner, self.r, self.m,
+                                                                          self.params.contact.k_n, beta)
         self.pf = np.zeros((len(partner), 3))      # filled for touching pairs by the next force evaluation
         self.pti = np.zeros((len(partner), 3))
         self.ptj = np.zeros((len(partner), 3))
