@@ -54,8 +54,9 @@ tradeoff:
   seed: 1
   open_dt_fraction: 0.3
   knobs:
+    seed: {values: [2, 3], reference: 1}                                   # other packings: the noise floor
     dt: {values: [1.25e-4, 2.5e-4, 1.0e-3, 2.0e-3, 4.0e-3], reference: 1.25e-4}
-    k_n: {values: [3.0e+3, 3.0e+4, 1.0e+5], reference: 1.0e+5}   # dt scaled as k_n^-1/2; 1e3: overlap guard trips in the rain
+    k_n: {values: [3.0e+4, 1.0e+5], reference: 1.0e+5}   # dt scaled as k_n^-1/2; below 1e4 the rain trips the overlap guard
     n: {values: [500, 2000], reference: 2000}                             # column height, L_z scaled
     L_x: {values: [4.0, 8.0], reference: 8.0}                              # L_y = 2 L_x, height kept
     skin: {values: [0.05, 0.1, 0.4, 0.8], reference: 0.2}
@@ -63,7 +64,7 @@ tradeoff:
     T_on: {values: [1.0, 4.0], reference: 4.0}
     pulse_rest: {values: [1.0e-1, 2.0e-2], reference: 2.0e-2}
   pulses:
-    knobs: [dt, n, L_x, T_on, pulse_rest]
+    knobs: [seed, dt, n, L_x, T_on, pulse_rest]
     amplitudes: {a500: 5.0, a575: 5.75, a650: 6.5, a725: 7.25, a800: 8.0}
     n_pulses: 5
     stats: a575

@@ -124,11 +124,12 @@ def main(argv: list[str] | None = None) -> int:
 
         export.export(io.read(args.state), args.output, pulse=args.pulse)
     elif args.stage.startswith("tradeoff-"):
-        from grains.tradeoff import study, table
+        from grains.tradeoff import knobs, study, table
 
         if args.stage == "tradeoff-packing":
-            ds = study.packing_stage(study.setting_config(cfg, args.setting), cfg["tradeoff"]["seed"],
-                                     study.label(cfg, args.setting), threads=args.threads)
+            ds = study.packing_stage(study.setting_config(cfg, args.setting),
+                                     knobs.packing_seed(args.setting, cfg["tradeoff"]), study.label(cfg, args.setting),
+                                     threads=args.threads)
             io.write(ds, args.output)
         elif args.stage == "tradeoff-series":
             ds = study.series_stage(io.read(args.packing), study.setting_config(cfg, args.setting),

@@ -302,9 +302,9 @@ properties:
         type: object
         additionalProperties: false
         minProperties: 1
-        description: "knob: {values, reference}; knobs dt, k_n, n, L_x, skin, rest, T_on, pulse_rest (src/grains/tradeoff/knobs.py)"
+        description: "knob: {values, reference}; knobs seed, dt, k_n, n, L_x, skin, rest, T_on, pulse_rest (src/grains/tradeoff/knobs.py)"
         patternProperties:
-          "^(dt|k_n|n|L_x|skin|rest|T_on|pulse_rest)$":
+          "^(seed|dt|k_n|n|L_x|skin|rest|T_on|pulse_rest)$":
             type: object
             additionalProperties: false
             required: [values, reference]
@@ -321,7 +321,7 @@ properties:
           knobs:
             type: array
             default: []
-            items: {enum: [dt, k_n, n, L_x, skin, rest, T_on, pulse_rest]}
+            items: {enum: [seed, dt, k_n, n, L_x, skin, rest, T_on, pulse_rest]}
             description: "knobs whose settings also run pulse series (each must be in tradeoff.knobs)"
           amplitudes:
             type: object

@@ -62,6 +62,14 @@ def test_turning_a_knob_leaves_the_config_untouched():
     assert DEFAULT == before
 
 
+def test_seed_knob_changes_only_the_rainfall_seed():
+    assert setting_config(DEFAULT, "seed0") == setting_config(DEFAULT, knobs.BASE)
+    assert knobs.packing_seed("seed0", DEFAULT["tradeoff"]) == 2
+    assert knobs.packing_seed("dt0", DEFAULT["tradeoff"]) == DEFAULT["tradeoff"]["seed"]
+    assert knobs.packing_setting("seed1", DEFAULT["tradeoff"]) == "seed1"
+    assert knobs.packing_setting("T_on0", DEFAULT["tradeoff"]) == knobs.BASE
+
+
 def test_every_setting_names_its_own_values():
     settings = knobs.settings(DEFAULT["tradeoff"])
     assert settings["dt1"] == ("dt", 2.5e-4) and knobs.BASE in settings
@@ -78,7 +86,7 @@ def _with(change):
 @pytest.mark.parametrize("change, match", [
     (lambda t: t["knobs"]["dt"].update(reference=3.0e-4), r"tradeoff.knobs.dt.reference = 0.0003"),
     (lambda t: t["pulses"].update(stats="a999"), r"tradeoff.pulses.stats = 'a999'"),
-    (lambda t: t["pulses"].update(knobs=["k_n", "skin", "T_on", "rest", "n", "L_x", "dt", "pulse_rest"])
+    (lambda t: t["pulses"].update(knobs=["seed", "k_n", "skin", "T_on", "rest", "n", "L_x", "dt", "pulse_rest"])
      or t["knobs"].pop("rest"), r"tradeoff.pulses.knobs = 'rest'"),
     (lambda t: t["knobs"]["dt"].update(values=[1.0e-2], reference=1.0e-2), r"setting dt0 .*dem.numerics.dt = 0.01: must be <="),
     (lambda t: t["knobs"].update(viscosity={"values": [1.0], "reference": 1.0}), r"tradeoff.knobs"),

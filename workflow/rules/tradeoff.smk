@@ -69,7 +69,7 @@ rule tradeoff_packing:
     params:
         setting=tradeoff_setting_json,
         label=tradeoff_label_json,
-        seed=lambda w: config["tradeoff"]["seed"],
+        seed=lambda w: tradeoff_knobs.packing_seed(w.setting, config["tradeoff"]),
         code=code(*TRADEOFF_CODE),
     script:
         "../scripts/tradeoff_packing.py"

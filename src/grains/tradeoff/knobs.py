@@ -5,6 +5,8 @@ workflow config) with one knob turned to one value; settings are named ``<knob><
 position of the value in the config list (``dt0``, ``L_x1``, ...), and ``base`` is the reference
 itself. What each knob changes, in reduced units:
 
+* ``seed`` [1]: the rainfall seed: the same physics and numerics, another packing. Its errors are the
+  spread between realizations, the floor below which no other knob's error is resolved by one packing.
 * ``dt`` [sqrt(d/g)]: the time step; the guard is opened to ``open_dt_fraction`` of the shortest
   collision, or to the largest fraction the time-step check admits (dt within half the stability
   limit) if that is smaller, so that steps up to half the stability limit can be measured.
@@ -31,10 +33,10 @@ import math
 from grains.dem.params import DEMParams, shortest_collision, stability_limit
 from grains.errors import ConfigError
 
-PACKING_KNOBS = ("dt", "k_n", "n", "L_x", "skin", "rest")
+PACKING_KNOBS = ("seed", "dt", "k_n", "n", "L_x", "skin", "rest")
 PULSE_ONLY_KNOBS = ("T_on", "pulse_rest")
 KNOBS = PACKING_KNOBS + PULSE_ONLY_KNOBS
-UNITS = {"dt": "sqrt(d/g)", "k_n": "m g/d", "n": "1", "L_x": "d", "skin": "d", "rest": "sqrt(g d)",
+UNITS = {"seed": "1", "dt": "sqrt(d/g)", "k_n": "m g/d", "n": "1", "L_x": "d", "skin": "d", "rest": "sqrt(g d)",
          "T_on": "sqrt(d/g)", "pulse_rest": "sqrt(g d)"}
 BASE = "base"
 
@@ -43,7 +45,7 @@ def reference_value(config: dict, knob: str) -> float:
     """The knob's value in the reference configuration."""
     dem, packing, pulses = config["dem"], config["packing"], config["pulses"]
     return float({
-        "dt": lambda: dem["numerics"]["dt"], "k_n": lambda: dem["contact"]["k_n"],
+        "seed": lambda: config["tradeoff"]["seed"], "dt": lambda: dem["numerics"]["dt"], "k_n": lambda: dem["contact"]["k_n"],
         "n": lambda: dem["grains"]["n"], "L_x": lambda: dem["box"]["L_x"],
         "skin": lambda: dem["numerics"]["skin"], "rest": lambda: packing["rest"]["max_speed"],
         "T_on": lambda: pulses["T_on"], "pulse_rest": lambda: pulses["rest"]["max_speed"],
@@ -74,7 +76,10 @@ def turned(config: dict, knob: str, value: float, open_dt_fraction: float = 0.3)
     out = {key: copy.deepcopy(config[key]) for key in ("dem", "packing", "pulses")}
     dem = out["dem"]
     ref = reference_value(config, knob)
-    if knob == "dt":
+    if knob == "seed":  # the same physics, another rainfall: the spread between realizations
+        if value != int(value):
+            raise ConfigError(f"tradeoff.knobs.seed: value {value!r} must be an integer")
+    elif knob == "dt":
         dem["numerics"].update(dt=float(value), max_dt_fraction=max(
             min(open_dt_fraction, largest_dt_fraction(dem)), dem["numerics"]["max_dt_fraction"]))
     elif knob == "k_n":
@@ -109,6 +114,12 @@ def settings(tradeoff: dict) -> dict[str, tuple[str, float]]:
         for i, value in enumerate(spec["values"]):
             out[f"{knob}{i}"] = (knob, float(value))
     return out
+
+
+def packing_seed(name: str, tradeoff: dict) -> int:
+    """The rainfall seed of a setting's packing: the knob's value for the seed knob, else tradeoff.seed."""
+    knob, value = settings(tradeoff)[name]
+    return int(value) if knob == "seed" else int(tradeoff["seed"])
 
 
 def packing_setting(name: str, tradeoff: dict) -> str:
