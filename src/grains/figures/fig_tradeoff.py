@@ -1,7 +1,10 @@
 """Speed against accuracy: for every quantity the figures show, the error of each setting against the
 cost that buys it (a Pareto view), one curve per knob; and the statistical knob, the pulses per
 amplitude N. Errors of exactly 0 (the reference itself; the skin, which changes no force) have no
-place on a log scale and are drawn on the bottom axis as open markers."""
+place on a log scale and are drawn on the bottom axis as open markers. A dashed line marks the
+largest error of the seed knob, the spread between packings of the same scene: a single packing per
+setting cannot resolve errors below it (the collision panels have an exact reference and no such floor). Infinite errors (a threshold outside the amplitudes) are left
+out."""
 
 from __future__ import annotations
 
@@ -14,6 +17,7 @@ from grains.tradeoff.table import QUANTITIES
 COST = {"collision": ("collision_steps", "steps per collision"), "packing": ("packing_cpu_s", "packing CPU [s]"),
         "pulses": ("pulses_cpu_s", "pulse series CPU [s]")}
 MARKERS = "os^vD<>ph*"
+SPREAD = "seed"  # the knob whose errors are the realization spread
 TITLES = {"e": "restitution $e$ (smallest pair)", "t_c": "contact time $t_c$ (smallest pair)",
           "phi_bulk": r"bulk packing fraction", "Z_mean": r"coordination $\langle Z\rangle$",
           "overlap_mean": r"mean overlap $\delta / r$", "bottom_share": "weight share on the bottom",
@@ -34,6 +38,9 @@ def draw_quantity(ax, table, q, colors):
     cost_var, cost_label = COST[stage]
     err = table[f"{q}_error"].values
     floor = np.nanmin(err[err > 0]) / 3.0 if np.any(err > 0) else 1e-6
+    seeds = err[(table.knob.values == SPREAD) & np.isfinite(err)]
+    if stage != "collision" and seeds.size and seeds.max() > 0:  # errors below the spread are not resolved
+        ax.axhline(seeds.max(), color="0.5", linestyle="--", linewidth=0.6, label="between packings (seed)")
     for i, knob in enumerate(dict.fromkeys(table.knob.values)):
         on = (table.knob.values == knob) & np.isfinite(table[cost_var].values) & np.isfinite(err)
         if not on.any():

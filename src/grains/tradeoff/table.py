@@ -152,8 +152,9 @@ def pulse_statistics(main_summaries: dict[str, xr.Dataset], reference_runs: dict
     """The statistical knob: how the number N of pulses per amplitude buys precision.
 
     P_half(N) and its interval from the first N pulses of the main workflow's series at every
-    amplitude ``main_summaries`` {case: summary}; standard errors of phi, <C> and sd(dPi) for N
-    independent pulses from the spread in the reference series at ``stats`` (pulses in the
+    amplitude ``main_summaries`` {case: summary}; the binomial standard error of phi at the main
+    amplitude whose phi is nearest 1/2; standard errors of <C> and sd(dPi) for N independent pulses
+    from the spread in the reference series at ``stats`` (pulses in the
     intermittent regime are correlated over a few pulses, so these are lower bounds); the cost of N
     pulses per amplitude from the reference runs' CPU time per pulse.
     """
@@ -166,7 +167,8 @@ def pulse_statistics(main_summaries: dict[str, xr.Dataset], reference_runs: dict
     th = [unjamming_threshold(P, [int(main_summaries[c].unjammed.values[:n].sum()) for c in cases],
                               [n] * len(cases), level=level) for n in N_values]
     run = reference_runs[stats]
-    phi = float(run.unjammed.mean())
+    phis = [float(main_summaries[c].unjammed.mean()) for c in cases]
+    phi = min(phis, key=lambda f: abs(f - 0.5))  # the most intermittent main amplitude
     C = run.C.values
     cost = [_cost(r) for r in reference_runs.values()]
     cpu_per_pulse = sum(c["cpu_s"] for c in cost) / sum(r.sizes["pulse"] for r in reference_runs.values())
@@ -175,8 +177,8 @@ def pulse_statistics(main_summaries: dict[str, xr.Dataset], reference_runs: dict
         {"P_half": ("N", [t["P_half"] for t in th], plain("unjamming threshold from the first N pulses")),
          "P_half_low": ("N", [t["low"] for t in th], plain(f"lower bound of its {level:.0%} interval")),
          "P_half_high": ("N", [t["high"] for t in th], plain(f"upper bound of its {level:.0%} interval")),
-         "phi_se": ("N", np.sqrt(phi * (1.0 - phi) / N), plain("binomial standard error of phi at the "
-                                                               "statistics amplitude")),
+         "phi_se": ("N", np.sqrt(phi * (1.0 - phi) / N), plain(f"binomial standard error of phi = {phi:.2f}, the "
+                                                               "most intermittent main amplitude")),
          "C_se": ("N", np.std(C, ddof=1) / np.sqrt(N), plain("standard error of <C> for N independent pulses")),
          "dPi_sd_se": ("N", np.std(run.dPi_pair_sd.values, ddof=1) / np.sqrt(N) / float(run.dPi_sd),
                        plain("relative standard error of sd(dPi) for N independent pulses")),
