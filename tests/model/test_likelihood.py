@@ -137,3 +137,17 @@ def test_pack_refuses_bad_sequences():
         lk.pack([np.array([0, 2, 1])], [0.8])
     with pytest.raises(ConfigError, match="scale"):
         lk.sigma_p_from_dem(10.0, scale=0.0)
+
+
+def test_a_profile_stepping_out_of_the_domain_is_left_open():
+    """A Wald se of 1e5 for omega makes the steps in ln omega huge (1e5 / 15): exp underflows to 0 at
+    the first step; that side of the interval is open (NaN), not an error. The other sides are unchanged
+    in kind (finite)."""
+    import dataclasses
+
+    data = _dem_like_data(seed=2)
+    result = lk.fit(data, START, n_bins=120)
+    wide = dataclasses.replace(result, se={**result.se, "omega": 1.0e5})
+    ci = lk.profile_intervals(data, wide, level=0.95)
+    assert np.isnan(float(ci.sel(parameter="omega").lower))
+    assert np.isfinite(float(ci.sel(parameter="Sigma0").lower))

@@ -170,6 +170,16 @@ def _to_params(x, template: TwoStateParams) -> TwoStateParams:
                    beta_f=float(np.exp(x[2])), beta_j=float(np.exp(x[3])))
 
 
+def _nll(data: Sequences, x, template: TwoStateParams, n_bins: int) -> float:
+    """-log L at optimizer coordinates x; +inf outside the parameters' domain (exp(ln omega) or
+    exp(ln beta) underflowing to 0, a lognormal Sigma0 <= 0), 1e300 where log L is -inf."""
+    try:
+        value = -log_likelihood(data, _to_params(x, template), n_bins)
+    except ConfigError:
+        return np.inf
+    return value if np.isfinite(value) else 1e300
+
+
 def _to_x(params: TwoStateParams) -> np.ndarray:
     return np.array([params.Sigma0, np.log(params.omega), np.log(params.beta_f), np.log(params.beta_j)])
 
@@ -226,11 +236,7 @@ def fit(data: Sequences, start: TwoStateParams, n_bins: int = 800) -> Fit:
     """
 
     def nll(x):
-        try:
-            value = -log_likelihood(data, _to_params(x, start), n_bins)
-        except ConfigError:  # a lognormal step through Sigma0 <= 0
-            return np.inf
-        return value if np.isfinite(value) else 1e300
+        return _nll(data, x, start, n_bins)
 
     x, value = _maximize(nll, _to_x(start))
     h = np.array([1e-2 * np.exp(x[1]), 1e-2, 1e-2, 1e-2])
@@ -247,7 +253,9 @@ def profile_intervals(data: Sequences, result: Fit, level: float = 0.95) -> xr.D
 
     For each parameter, the two roots of 2 (log L_max - log L_profile) = chi2_1(level), each profile
     point re-maximized over the other three. Roots are bracketed by stepping out from the estimate in
-    units of the Wald standard error.
+    units of the Wald standard error; a side where the profile does not rise within 30 steps, or
+    where the steps leave the parameters' domain first (omega or a beta underflowing to 0), is open
+    (NaN).
     """
     if not 0.0 < level < 1.0:
         raise ConfigError(f"level = {level!r}: must be in (0, 1)")
@@ -256,8 +264,7 @@ def profile_intervals(data: Sequences, result: Fit, level: float = 0.95) -> xr.D
     start = result.params
 
     def nll(x):
-        value = -log_likelihood(data, _to_params(x, start), result.n_bins)
-        return value if np.isfinite(value) else 1e300
+        return _nll(data, x, start, result.n_bins)
 
     def excess(j, v):
         _, value = _maximize(nll, x_hat, {j: v})
@@ -270,10 +277,11 @@ def profile_intervals(data: Sequences, result: Fit, level: float = 0.95) -> xr.D
         for side, sign in enumerate((-1.0, 1.0)):
             inner, outer = x_hat[j], x_hat[j] + sign * step
             for _ in range(30):
-                if excess(j, outer) > 0.0:
+                rise = excess(j, outer)
+                if rise > 0.0:
                     break
                 inner, outer = outer, outer + sign * step
-            else:
+            if not (rise > 0.0 and np.isfinite(rise)):  # never rose, or left the domain first: open
                 bounds[j, side] = np.nan
                 continue
             bounds[j, side] = optimize.brentq(lambda v: excess(j, v), min(inner, outer), max(inner, outer),
