@@ -33,7 +33,8 @@ def draw_fraction(ax, fit):
     ax.legend(frameon=False, loc="lower right")
     text = "\n".join(_interval(fit, n) for n in fit.parameter.values)
     if "identifiable" in fit and not int(fit.identifiable):
-        text = "degenerate fit (a step): the DEM's phi jumps\nfrom 0 to 1 between neighbouring amplitudes\n" + text
+        text = ("degenerate fit: P($\\Sigma$) collapses to one $\\Sigma_0$ ($\\omega \\to 0$);\n"
+                "what intermittency there is comes from the activation\n") + text
     ax.text(0.02, 0.86, f"ML fit, {float(fit.level):g} profile intervals\n{text}", transform=ax.transAxes, ha="left",
             va="top", fontsize=5.5)
     return style.label(ax, x="$P_{DEM}$", y="fraction of unjamming pulses, $\\phi$")

@@ -201,7 +201,8 @@ def fit_stage(summaries, sweep_summary: xr.Dataset | None, fit_cfg: dict) -> xr.
 def identifiable_fit(params: two_state.TwoStateParams) -> bool:
     """Whether a fit is more than a step: P(Sigma) keeps a width (omega/|Sigma0| >= 1e-3) and the
     activation stays finite on that width (beta_f omega, beta_j omega <= 1e4). A DEM phi that jumps
-    from 0 to 1 between neighbouring amplitudes drives omega to 0 and the betas to infinity."""
+    from 0 to 1 between neighbouring amplitudes drives omega to 0 and the betas to infinity; a phi(P)
+    that the activation alone can explain drives omega to 0 with finite betas."""
     width = params.omega / max(abs(params.Sigma0), 1e-300)
     return bool(width >= 1e-3 and params.beta_f * params.omega <= 1e4 and params.beta_j * params.omega <= 1e4)
 
