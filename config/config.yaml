@@ -2,9 +2,9 @@
 # 2-core machine (idle, numba cache warm). A reduced scene of the paper (Sec. II.D), chosen from measurements (README: "Scale"):
 # 1,000 grains in a 6 x 12 x 24 box (a pile about 13 d high instead of ~33 d), the paper's contact law,
 # time step and focal spot, T_on = 2 instead of ~10. The regimes sit at lower amplitudes than the
-# paper's 4.4 / 9.5 / 11: measured on this scene (20 pulses each), phi = 0 up to P_DEM = 5.5, 0.40 at
-# 5.75, 0.45 at 6.0 (intermittent), 0.95 at 6.25, 1 from 6.5 on; the three intermittent amplitudes make
-# the model fit to the DEM identifiable.
+# paper's 4.4 / 9.5 / 11: measured on this scene (20 pulses each), phi = 0 up to P_DEM = 5.5, 0.25 at
+# 5.75, 0.75 at 6.0 (intermittent), 0.95 at 6.25, 1 from 6.5 on. Settings justified by the speed/accuracy
+# study (README "Speed against accuracy", the `tradeoff` section below).
 # Reduced units: lengths in d, masses in m, time in sqrt(d/g), forces in m g. Every key is checked
 # against src/grains/config.schema.yaml; floats carry a dot (1.0e+4) so YAML reads them as numbers.
 dem:
