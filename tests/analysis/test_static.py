@@ -38,8 +38,8 @@ def test_observables_of_the_settled_packing_are_physical(settled):
     state = settled.state()
     p = settled.params
     obs = static_observables(state, p.box.lower, p.box.upper)
-    assert 0.55 < obs["phi_bulk"] < 0.66          # random packings of frictional spheres
-    assert 3.0 < obs["Z_mean"] < 6.5              # isostatic frictional 4 .. frictionless 6, rattlers lower
+    assert 0.55 < obs["phi_bulk"] < 0.66  # random packings of frictional spheres
+    assert 3.0 < obs["Z_mean"] < 6.5  # isostatic frictional 4 .. frictionless 6, rattlers lower
     assert 0 < obs["overlap_mean"] < obs["overlap_max"] < p.numerics.max_overlap
     assert 0.5 < obs["bottom_share"] < 1.1
 

@@ -44,8 +44,10 @@ def test_data_that_never_unjam_leave_the_upper_side_open():
     assert out["P_half"] == np.inf and out["high"] == np.inf and out["low"] > 7.0
 
 
-@pytest.mark.parametrize("k, N, match", [([0, 9], [8, 8], "0 <= k <= N"), ([1], [2], "equal lengths"),
-                                          ([0, 1, 2, 3, 4.5], [8] * 5, "integers")])
+@pytest.mark.parametrize(
+    "k, N, match",
+    [([0, 9], [8, 8], "0 <= k <= N"), ([1], [2], "equal lengths"), ([0, 1, 2, 3, 4.5], [8] * 5, "integers")],
+)
 def test_bad_counts_are_refused(k, N, match):
     with pytest.raises(ValueError, match=match):
         unjamming_threshold(P[: len(k)], k, N)

@@ -31,7 +31,8 @@ def test_stiffness_knob_keeps_the_steps_per_collision(k_n):
     steps = DEFAULT["pulses"]["frame"] / cfg["dem"]["numerics"]["dt"]
     assert steps == pytest.approx(round(steps), abs=1e-9)
     assert ContactParams(k_n=k_n).collision_time(0.5) == pytest.approx(
-        ContactParams().collision_time(0.5) * math.sqrt(1.0e4 / k_n), rel=1e-12)
+        ContactParams().collision_time(0.5) * math.sqrt(1.0e4 / k_n), rel=1e-12
+    )
 
 
 def test_height_knob_scales_grains_and_box_height_together():
@@ -46,7 +47,8 @@ def test_width_knob_keeps_the_column_height():
     ref = DEFAULT["dem"]["box"]
     assert box["L_y"] == 16.0
     assert n / (box["L_x"] * box["L_y"]) == pytest.approx(
-        DEFAULT["dem"]["grains"]["n"] / (ref["L_x"] * ref["L_y"]), abs=1.0 / (box["L_x"] * box["L_y"]))
+        DEFAULT["dem"]["grains"]["n"] / (ref["L_x"] * ref["L_y"]), abs=1.0 / (box["L_x"] * box["L_y"])
+    )
 
 
 def test_rest_knob_scales_the_energy_threshold_with_the_speed_squared():
@@ -83,14 +85,27 @@ def _with(change):
     return cfg
 
 
-@pytest.mark.parametrize("change, match", [
-    (lambda t: t["knobs"]["dt"].update(reference=3.0e-4), r"tradeoff.knobs.dt.reference = 0.0003"),
-    (lambda t: t["pulses"].update(stats="a999"), r"tradeoff.pulses.stats = 'a999'"),
-    (lambda t: t["pulses"].update(knobs=["seed", "k_n", "skin", "T_on", "rest", "n", "L_x", "dt", "pulse_rest"])
-     or t["knobs"].pop("rest"), r"tradeoff.pulses.knobs = 'rest'"),
-    (lambda t: t["knobs"]["dt"].update(values=[1.0e-2], reference=1.0e-2), r"setting dt0 .*dem.numerics.dt = 0.01: must be <="),
-    (lambda t: t["knobs"].update(viscosity={"values": [1.0], "reference": 1.0}), r"tradeoff.knobs"),
-])
+@pytest.mark.parametrize(
+    "change, match",
+    [
+        (lambda t: t["knobs"]["dt"].update(reference=3.0e-4), r"tradeoff.knobs.dt.reference = 0.0003"),
+        (lambda t: t["pulses"].update(stats="a999"), r"tradeoff.pulses.stats = 'a999'"),
+        (
+            lambda t: (
+                t["pulses"].update(
+                    knobs=["seed", "k_n", "skin", "T_on", "rest", "n", "L_x", "dt", "pulse_rest"]
+                )
+                or t["knobs"].pop("rest")
+            ),
+            r"tradeoff.pulses.knobs = 'rest'",
+        ),
+        (
+            lambda t: t["knobs"]["dt"].update(values=[1.0e-2], reference=1.0e-2),
+            r"setting dt0 .*dem.numerics.dt = 0.01: must be <=",
+        ),
+        (lambda t: t["knobs"].update(viscosity={"values": [1.0], "reference": 1.0}), r"tradeoff.knobs"),
+    ],
+)
 def test_bad_study_configs_are_refused_before_any_run(change, match):
     with pytest.raises(ConfigError, match=match):
         grains_config.validate(_with(change))

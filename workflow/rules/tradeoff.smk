@@ -101,7 +101,8 @@ rule tradeoff_series:
 
 rule tradeoff_collect:
     input:
-        packings=lambda w: expand("results/tradeoff/packing/{setting}.nc", setting=tradeoff_packing_settings()),
+        packings=lambda w: expand("results/tradeoff/packing/{setting}.nc",
+                                  setting=tradeoff_packing_settings()),
         series=lambda w: [f for files in tradeoff_series_files().values() for f in files],
         main=series_summaries(),
     output:
@@ -116,7 +117,8 @@ rule tradeoff_collect:
         mem_mb=LIGHT_JOB["mem_mb"],
         runtime=LIGHT_JOB["runtime"],
     params:
-        config=lambda w: canonical({k: config[k] for k in ("dem", "packing", "pulses", "series", "tradeoff")}),
+        config=lambda w: canonical({k: config[k] for k in ("dem", "packing", "pulses", "series",
+                                                           "tradeoff")}),
         code=code(*TRADEOFF_CODE, "tradeoff/knobs.py", "tradeoff/collision.py", "tradeoff/table.py",
                   "analysis/threshold.py", "analysis/static.py"),
     script:
@@ -128,7 +130,8 @@ rule plot_fig_tradeoff:
         table="results/tradeoff/tradeoff.nc",
         statistics="results/tradeoff/pulse_statistics.nc",
     output:
-        pdf=report("results/figures/fig_tradeoff.pdf", caption="../report/fig_tradeoff.rst", category="Trade-off"),
+        pdf=report("results/figures/fig_tradeoff.pdf", caption="../report/fig_tradeoff.rst",
+                   category="Trade-off"),
         png="results/figures/fig_tradeoff.png",
     log:
         "results/logs/plot_fig_tradeoff/fig.log",

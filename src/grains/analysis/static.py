@@ -50,8 +50,10 @@ def bottom_share(state: GrainState, gravity: float = 1.0) -> float:
 def static_observables(state: GrainState, lower, upper, gravity: float = 1.0, margin: float = 1.0) -> dict:
     """{"phi_bulk", "Z_mean", "overlap_mean", "overlap_max", "bottom_share"} of a packing at rest."""
     ov = overlaps(state)
-    return {"phi_bulk": bulk_packing_fraction(state, lower, upper, margin),
-            "Z_mean": float(np.mean(coordination(state))),
-            "overlap_mean": float(ov.mean()) if ov.size else 0.0,
-            "overlap_max": float(ov.max()) if ov.size else 0.0,
-            "bottom_share": bottom_share(state, gravity)}
+    return {
+        "phi_bulk": bulk_packing_fraction(state, lower, upper, margin),
+        "Z_mean": float(np.mean(coordination(state))),
+        "overlap_mean": float(ov.mean()) if ov.size else 0.0,
+        "overlap_max": float(ov.max()) if ov.size else 0.0,
+        "bottom_share": bottom_share(state, gravity),
+    }

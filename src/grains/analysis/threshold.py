@@ -31,9 +31,12 @@ def log_likelihood(P_half: float, w: float, P, k, N) -> float:
 
 def _profile(P_half: float, P, k, N) -> float:
     """max over w of the log-likelihood at fixed P_half."""
-    res = minimize_scalar(lambda lw: -log_likelihood(P_half, np.exp(lw), P, k, N),
-                          bounds=(np.log(W_MIN), np.log(W_MAX)), method="bounded",
-                          options={"xatol": 1.0e-6})
+    res = minimize_scalar(
+        lambda lw: -log_likelihood(P_half, np.exp(lw), P, k, N),
+        bounds=(np.log(W_MIN), np.log(W_MAX)),
+        method="bounded",
+        options={"xatol": 1.0e-6},
+    )
     return -float(res.fun)
 
 
@@ -67,10 +70,18 @@ def unjamming_threshold(P, k, N, level: float = 0.95, n_grid: int = 801) -> dict
     low = -np.inf if inside.min() <= grid[0] else float(inside.min())
     high = np.inf if inside.max() >= grid[-1] else float(inside.max())
     if best.max() >= grid[-1] or best.min() <= grid[0]:  # the data never (or always) unjam
-        return {"P_half": np.inf if best.max() >= grid[-1] else -np.inf, "low": low, "high": high, "w": np.nan}
+        return {
+            "P_half": np.inf if best.max() >= grid[-1] else -np.inf,
+            "low": low,
+            "high": high,
+            "w": np.nan,
+        }
     P_half = 0.5 * (best.min() + best.max())
-    w = minimize_scalar(lambda lw: -log_likelihood(P_half, np.exp(lw), P, k, N),
-                        bounds=(np.log(W_MIN), np.log(W_MAX)), method="bounded").x
+    w = minimize_scalar(
+        lambda lw: -log_likelihood(P_half, np.exp(lw), P, k, N),
+        bounds=(np.log(W_MIN), np.log(W_MAX)),
+        method="bounded",
+    ).x
     return {"P_half": float(P_half), "low": low, "high": high, "w": float(np.exp(w))}
 
 

@@ -15,8 +15,15 @@ import time
 import numpy as np
 
 from grains.dem.integrate import Simulation
-from grains.dem.params import (BoxParams, ContactParams, DEMParams, GrainParams, NumericsParams, shortest_collision,
-                               stability_limit)
+from grains.dem.params import (
+    BoxParams,
+    ContactParams,
+    DEMParams,
+    GrainParams,
+    NumericsParams,
+    shortest_collision,
+    stability_limit,
+)
 from grains.dem.state import GrainState
 
 
@@ -28,12 +35,16 @@ def head_on(contact: ContactParams, dt: float, D: float = 1.0, speed: float = 1.
     forms {"e_exact", "t_c_exact"}.
     """
     r = 0.5 * D
-    gap = 0.05 * D                                   # the grains start this far apart
+    gap = 0.05 * D  # the grains start this far apart
     grains = GrainParams(n=2, d_sd=0.0, d_min=min(D, 1.0), d_max=max(D, 1.0))
     t_c, _ = shortest_collision(contact, grains)
-    t_s, _ = stability_limit(contact, grains)   # dt is checked against half of it, as in every run
-    params = DEMParams(contact=contact, grains=grains, box=BoxParams(8.0 * D + 4.0, 4.0 * D, 4.0 * D),
-                       numerics=NumericsParams(dt=dt, gravity=0.0, max_dt_fraction=min(0.3, 0.5 * t_s / t_c)))
+    t_s, _ = stability_limit(contact, grains)  # dt is checked against half of it, as in every run
+    params = DEMParams(
+        contact=contact,
+        grains=grains,
+        box=BoxParams(8.0 * D + 4.0, 4.0 * D, 4.0 * D),
+        numerics=NumericsParams(dt=dt, gravity=0.0, max_dt_fraction=min(0.3, 0.5 * t_s / t_c)),
+    )
     x = np.array([[-r - 0.5 * gap, 0.0, 2.0 * D], [r + 0.5 * gap, 0.0, 2.0 * D]])
     state = GrainState.at_rest(x, np.full(2, r))
     state.v[0, 0], state.v[1, 0] = 0.5 * speed, -0.5 * speed
@@ -51,16 +62,26 @@ def head_on(contact: ContactParams, dt: float, D: float = 1.0, speed: float = 1.
         if overlap[-2] > 0 >= overlap[-1]:
             break
     else:
-        raise RuntimeError(f"head-on collision with dt = {dt:g}, k_n = {contact.k_n:g} did not end in "
-                           f"{limit} steps")
+        raise RuntimeError(
+            f"head-on collision with dt = {dt:g}, k_n = {contact.k_n:g} did not end in {limit} steps"
+        )
     cpu = time.process_time() - cpu0
     overlap, times = np.array(overlap), np.array(times)
     enter = int(np.flatnonzero(overlap > 0)[0])
     leave = len(overlap) - 1
     t_in = times[enter - 1] + (times[enter] - times[enter - 1]) * (-overlap[enter - 1]) / (
-        overlap[enter] - overlap[enter - 1])
+        overlap[enter] - overlap[enter - 1]
+    )
     t_out = times[leave - 1] + (times[leave] - times[leave - 1]) * overlap[leave - 1] / (
-        overlap[leave - 1] - overlap[leave])
+        overlap[leave - 1] - overlap[leave]
+    )
     u_after = float(sim.v[1, 0] - sim.v[0, 0])
-    return {"e": u_after / speed, "t_c": float(t_out - t_in), "max_overlap": float(overlap.max() / r),
-            "steps": len(overlap) - 1, "cpu_s": cpu, "e_exact": contact.e, "t_c_exact": t_exact}
+    return {
+        "e": u_after / speed,
+        "t_c": float(t_out - t_in),
+        "max_overlap": float(overlap.max() / r),
+        "steps": len(overlap) - 1,
+        "cpu_s": cpu,
+        "e_exact": contact.e,
+        "t_c_exact": t_exact,
+    }

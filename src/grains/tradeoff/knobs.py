@@ -36,20 +36,36 @@ from grains.errors import ConfigError
 PACKING_KNOBS = ("seed", "dt", "k_n", "n", "L_x", "skin", "rest")
 PULSE_ONLY_KNOBS = ("T_on", "pulse_rest")
 KNOBS = PACKING_KNOBS + PULSE_ONLY_KNOBS
-UNITS = {"seed": "1", "dt": "sqrt(d/g)", "k_n": "m g/d", "n": "1", "L_x": "d", "skin": "d", "rest": "sqrt(g d)",
-         "T_on": "sqrt(d/g)", "pulse_rest": "sqrt(g d)"}
+UNITS = {
+    "seed": "1",
+    "dt": "sqrt(d/g)",
+    "k_n": "m g/d",
+    "n": "1",
+    "L_x": "d",
+    "skin": "d",
+    "rest": "sqrt(g d)",
+    "T_on": "sqrt(d/g)",
+    "pulse_rest": "sqrt(g d)",
+}
 BASE = "base"
 
 
 def reference_value(config: dict, knob: str) -> float:
     """The knob's value in the reference configuration."""
     dem, packing, pulses = config["dem"], config["packing"], config["pulses"]
-    return float({
-        "seed": lambda: config["tradeoff"]["seed"], "dt": lambda: dem["numerics"]["dt"], "k_n": lambda: dem["contact"]["k_n"],
-        "n": lambda: dem["grains"]["n"], "L_x": lambda: dem["box"]["L_x"],
-        "skin": lambda: dem["numerics"]["skin"], "rest": lambda: packing["rest"]["max_speed"],
-        "T_on": lambda: pulses["T_on"], "pulse_rest": lambda: pulses["rest"]["max_speed"],
-    }[knob]())
+    return float(
+        {
+            "seed": lambda: config["tradeoff"]["seed"],
+            "dt": lambda: dem["numerics"]["dt"],
+            "k_n": lambda: dem["contact"]["k_n"],
+            "n": lambda: dem["grains"]["n"],
+            "L_x": lambda: dem["box"]["L_x"],
+            "skin": lambda: dem["numerics"]["skin"],
+            "rest": lambda: packing["rest"]["max_speed"],
+            "T_on": lambda: pulses["T_on"],
+            "pulse_rest": lambda: pulses["rest"]["max_speed"],
+        }[knob]()
+    )
 
 
 def largest_dt_fraction(dem: dict) -> float:
@@ -80,12 +96,18 @@ def turned(config: dict, knob: str, value: float, open_dt_fraction: float = 0.3)
         if value != int(value):
             raise ConfigError(f"tradeoff.knobs.seed: value {value!r} must be an integer")
     elif knob == "dt":
-        dem["numerics"].update(dt=float(value), max_dt_fraction=max(
-            min(open_dt_fraction, largest_dt_fraction(dem)), dem["numerics"]["max_dt_fraction"]))
+        dem["numerics"].update(
+            dt=float(value),
+            max_dt_fraction=max(
+                min(open_dt_fraction, largest_dt_fraction(dem)), dem["numerics"]["max_dt_fraction"]
+            ),
+        )
     elif knob == "k_n":
         dem["contact"]["k_n"] = float(value)
         frame = out["pulses"]["frame"]  # a whole number of steps per frame, at most the scaled dt
-        dem["numerics"]["dt"] = frame / math.ceil(frame / (dem["numerics"]["dt"] * math.sqrt(ref / value)) - 1e-9)
+        dem["numerics"]["dt"] = frame / math.ceil(
+            frame / (dem["numerics"]["dt"] * math.sqrt(ref / value)) - 1e-9
+        )
     elif knob == "n":
         if value != int(value):
             raise ConfigError(f"tradeoff.knobs.n: value {value!r} must be an integer number of grains")
@@ -138,5 +160,7 @@ def reference_setting(tradeoff: dict, knob: str, config: dict) -> str:
     for i, value in enumerate(tradeoff["knobs"][knob]["values"]):
         if math.isclose(float(value), ref, rel_tol=1e-12):
             return f"{knob}{i}"
-    raise ValueError(f"tradeoff.knobs.{knob}.reference = {ref}: must be one of its values or the config's "
-                     f"{reference_value(config, knob)}")
+    raise ValueError(
+        f"tradeoff.knobs.{knob}.reference = {ref}: must be one of its values or the config's "
+        f"{reference_value(config, knob)}"
+    )

@@ -54,8 +54,9 @@ def _cost(ds: xr.Dataset) -> dict:
 
 def _packing_values(ds: xr.Dataset, cfg: dict) -> dict:
     params = DEMParams.from_dict(cfg["dem"])
-    values = static_observables(GrainState.from_dataset(ds), params.box.lower, params.box.upper,
-                                gravity=params.numerics.gravity)
+    values = static_observables(
+        GrainState.from_dataset(ds), params.box.lower, params.box.upper, gravity=params.numerics.gravity
+    )
     cost = _cost(ds)
     return {**values, "packing_cpu_s": cost["cpu_s"], "packing_grain_steps": cost["grain_steps"]}
 
@@ -63,8 +64,13 @@ def _packing_values(ds: xr.Dataset, cfg: dict) -> dict:
 def _collision_values(cfg: dict) -> dict:
     params = DEMParams.from_dict(cfg["dem"])
     hit = head_on(params.contact, params.numerics.dt, D=params.grains.d_min)
-    return {"e": hit["e"], "t_c": hit["t_c"], "e_exact": hit["e_exact"], "t_c_exact": hit["t_c_exact"],
-            "collision_steps": hit["steps"]}
+    return {
+        "e": hit["e"],
+        "t_c": hit["t_c"],
+        "e_exact": hit["e_exact"],
+        "t_c_exact": hit["t_c_exact"],
+        "collision_steps": hit["steps"],
+    }
 
 
 def _pulse_values(runs: dict[str, xr.Dataset], stats: str, level: float) -> dict:
@@ -74,13 +80,21 @@ def _pulse_values(runs: dict[str, xr.Dataset], stats: str, level: float) -> dict
     N = [runs[a].sizes["pulse"] for a in amps]
     th = unjamming_threshold(P, k, N, level=level)
     costs = [_cost(runs[a]) for a in amps]
-    return {"P_half": th["P_half"], "P_half_low": th["low"], "P_half_high": th["high"],
-            "C_mean": float(runs[stats].C.mean()), "dPi_sd": float(runs[stats].dPi_sd),
-            "phi_stats": float(runs[stats].unjammed.mean()),
-            "pulses_cpu_s": sum(c["cpu_s"] for c in costs), "pulses_grain_steps": sum(c["grain_steps"] for c in costs)}
+    return {
+        "P_half": th["P_half"],
+        "P_half_low": th["low"],
+        "P_half_high": th["high"],
+        "C_mean": float(runs[stats].C.mean()),
+        "dPi_sd": float(runs[stats].dPi_sd),
+        "phi_stats": float(runs[stats].unjammed.mean()),
+        "pulses_cpu_s": sum(c["cpu_s"] for c in costs),
+        "pulses_grain_steps": sum(c["grain_steps"] for c in costs),
+    }
 
 
-def collect(config: dict, packings: dict[str, xr.Dataset], runs: dict[str, dict[str, xr.Dataset]]) -> xr.Dataset:
+def collect(
+    config: dict, packings: dict[str, xr.Dataset], runs: dict[str, dict[str, xr.Dataset]]
+) -> xr.Dataset:
     """Cost and error of every setting: packings {setting: packing}, runs {setting: {amplitude: series}}.
 
     One ``point`` per (knob, value), the reference configuration counted as a value of every knob
@@ -103,10 +117,14 @@ def collect(config: dict, packings: dict[str, xr.Dataset], runs: dict[str, dict[
     for knob in tradeoff["knobs"]:
         ref = knobs.reference_setting(tradeoff, knob, config)
         own = [(knob, s, v, ref) for s, (k, v) in settings.items() if k == knob]
-        points += sorted(own + [(knob, knobs.BASE, knobs.reference_value(config, knob), ref)], key=lambda p: p[2])
+        points += sorted(
+            own + [(knob, knobs.BASE, knobs.reference_value(config, knob), ref)], key=lambda p: p[2]
+        )
     columns = sorted({c for row in rows.values() for c in row})
-    data = {c: ("point", np.array([rows[p[1]].get(c, np.nan) for p in points], float), _column_attrs(c))
-            for c in columns}
+    data = {
+        c: ("point", np.array([rows[p[1]].get(c, np.nan) for p in points], float), _column_attrs(c))
+        for c in columns
+    }
     for q, (long_name, unit, kind, _) in QUANTITIES.items():
         if q not in columns:
             continue
@@ -116,16 +134,37 @@ def collect(config: dict, packings: dict[str, xr.Dataset], runs: dict[str, dict[
         err = np.abs(value - target)
         if kind == "relative":
             err = err / np.abs(target)
-        data[f"{q}_error"] = ("point", err, plain(f"{kind} error of the {long_name} against "
-                                                  + ("the closed form" if exact else "the knob's reference")))
-    return xr.Dataset(data, coords={
-        "point": ("point", np.arange(len(points)), plain("point of the study: one (knob, value)")),
-        "knob": ("point", np.array([p[0] for p in points]), plain("knob turned")),
-        "setting": ("point", np.array([p[1] for p in points]), plain("setting: knob and index, or base")),
-        "value": ("point", np.array([p[2] for p in points], float), plain("value of the knob (unit: knob_units)")),
-        "knob_units": ("point", np.array([knobs.UNITS[p[0]] for p in points]), plain("unit of the knob's value")),
-        "reference": ("point", np.array([p[3] for p in points]), plain("setting the errors are measured against")),
-    })
+        data[f"{q}_error"] = (
+            "point",
+            err,
+            plain(
+                f"{kind} error of the {long_name} against "
+                + ("the closed form" if exact else "the knob's reference")
+            ),
+        )
+    return xr.Dataset(
+        data,
+        coords={
+            "point": ("point", np.arange(len(points)), plain("point of the study: one (knob, value)")),
+            "knob": ("point", np.array([p[0] for p in points]), plain("knob turned")),
+            "setting": ("point", np.array([p[1] for p in points]), plain("setting: knob and index, or base")),
+            "value": (
+                "point",
+                np.array([p[2] for p in points], float),
+                plain("value of the knob (unit: knob_units)"),
+            ),
+            "knob_units": (
+                "point",
+                np.array([knobs.UNITS[p[0]] for p in points]),
+                plain("unit of the knob's value"),
+            ),
+            "reference": (
+                "point",
+                np.array([p[3] for p in points]),
+                plain("setting the errors are measured against"),
+            ),
+        },
+    )
 
 
 def _column_attrs(c: str) -> dict:
@@ -133,7 +172,11 @@ def _column_attrs(c: str) -> dict:
         return {**plain(QUANTITIES[c][0], QUANTITIES[c][1])}
     base = c.rsplit("_", 1)[0] if c.endswith(("_exact", "_low", "_high")) else None
     if base in QUANTITIES:
-        what = {"exact": "closed form", "low": "lower bound of the interval", "high": "upper bound of the interval"}
+        what = {
+            "exact": "closed form",
+            "low": "lower bound of the interval",
+            "high": "upper bound of the interval",
+        }
         return plain(f"{QUANTITIES[base][0]}, {what[c.rsplit('_', 1)[1]]}", QUANTITIES[base][1])
     return {
         "phi_stats": plain("fraction of pulses that unjam at the statistics amplitude"),
@@ -147,8 +190,13 @@ def _column_attrs(c: str) -> dict:
 
 
 # ------------------------------------------------------------------------------------------ N pulses
-def pulse_statistics(main_summaries: dict[str, xr.Dataset], reference_runs: dict[str, xr.Dataset], stats: str,
-                     N_values, level: float = 0.95) -> xr.Dataset:
+def pulse_statistics(
+    main_summaries: dict[str, xr.Dataset],
+    reference_runs: dict[str, xr.Dataset],
+    stats: str,
+    N_values,
+    level: float = 0.95,
+) -> xr.Dataset:
     """The statistical knob: how the number N of pulses per amplitude buys precision.
 
     P_half(N) and its interval from the first N pulses of the main workflow's series at every
@@ -164,8 +212,15 @@ def pulse_statistics(main_summaries: dict[str, xr.Dataset], reference_runs: dict
     if not N_values:
         raise ValueError(f"tradeoff.pulses.N: no value <= {n_max}, the pulses of the main series")
     P = [float(main_summaries[c].P_DEM[0]) for c in cases]
-    th = [unjamming_threshold(P, [int(main_summaries[c].unjammed.values[:n].sum()) for c in cases],
-                              [n] * len(cases), level=level) for n in N_values]
+    th = [
+        unjamming_threshold(
+            P,
+            [int(main_summaries[c].unjammed.values[:n].sum()) for c in cases],
+            [n] * len(cases),
+            level=level,
+        )
+        for n in N_values
+    ]
     run = reference_runs[stats]
     phis = [float(main_summaries[c].unjammed.mean()) for c in cases]
     phi = min(phis, key=lambda f: abs(f - 0.5))  # the most intermittent main amplitude
@@ -174,21 +229,41 @@ def pulse_statistics(main_summaries: dict[str, xr.Dataset], reference_runs: dict
     cpu_per_pulse = sum(c["cpu_s"] for c in cost) / sum(r.sizes["pulse"] for r in reference_runs.values())
     N = np.array(N_values, float)
     return xr.Dataset(
-        {"P_half": ("N", [t["P_half"] for t in th], plain("unjamming threshold from the first N pulses")),
-         "P_half_low": ("N", [t["low"] for t in th], plain(f"lower bound of its {level:.0%} interval")),
-         "P_half_high": ("N", [t["high"] for t in th], plain(f"upper bound of its {level:.0%} interval")),
-         "phi_se": ("N", np.sqrt(phi * (1.0 - phi) / N), plain(f"binomial standard error of phi = {phi:.2f}, the "
-                                                               "most intermittent main amplitude")),
-         "C_se": ("N", np.std(C, ddof=1) / np.sqrt(N), plain("standard error of <C> for N independent pulses")),
-         "dPi_sd_se": ("N", np.std(run.dPi_pair_sd.values, ddof=1) / np.sqrt(N) / float(run.dPi_sd),
-                       plain("relative standard error of sd(dPi) for N independent pulses")),
-         "cpu_s": ("N", N * cpu_per_pulse * len(cases), plain("CPU time of N pulses at each main amplitude", "s"))},
-        coords={"N": ("N", N_values, plain("pulses per amplitude, N")),
-                "amplitudes": ((), len(cases), plain("amplitudes of the main series"))},
+        {
+            "P_half": ("N", [t["P_half"] for t in th], plain("unjamming threshold from the first N pulses")),
+            "P_half_low": ("N", [t["low"] for t in th], plain(f"lower bound of its {level:.0%} interval")),
+            "P_half_high": ("N", [t["high"] for t in th], plain(f"upper bound of its {level:.0%} interval")),
+            "phi_se": (
+                "N",
+                np.sqrt(phi * (1.0 - phi) / N),
+                plain(f"binomial standard error of phi = {phi:.2f}, the most intermittent main amplitude"),
+            ),
+            "C_se": (
+                "N",
+                np.std(C, ddof=1) / np.sqrt(N),
+                plain("standard error of <C> for N independent pulses"),
+            ),
+            "dPi_sd_se": (
+                "N",
+                np.std(run.dPi_pair_sd.values, ddof=1) / np.sqrt(N) / float(run.dPi_sd),
+                plain("relative standard error of sd(dPi) for N independent pulses"),
+            ),
+            "cpu_s": (
+                "N",
+                N * cpu_per_pulse * len(cases),
+                plain("CPU time of N pulses at each main amplitude", "s"),
+            ),
+        },
+        coords={
+            "N": ("N", N_values, plain("pulses per amplitude, N")),
+            "amplitudes": ((), len(cases), plain("amplitudes of the main series")),
+        },
     )
 
 
-def collect_stage(config: dict, packing_files, series_files, main_summary_files) -> tuple[xr.Dataset, xr.Dataset]:
+def collect_stage(
+    config: dict, packing_files, series_files, main_summary_files
+) -> tuple[xr.Dataset, xr.Dataset]:
     """Read the study's files and return (:func:`collect`, :func:`pulse_statistics`), with provenance."""
     tradeoff = config["tradeoff"]
     packings = {str(ds.setting.values): ds for ds in map(io.read, packing_files)}
@@ -198,10 +273,17 @@ def collect_stage(config: dict, packing_files, series_files, main_summary_files)
         runs.setdefault(str(ds.setting.values), {})[names[float(ds.P_DEM)]] = ds
     main = {str(i): ds for i, ds in enumerate(map(io.read, main_summary_files))}
     table = collect(config, packings, runs)
-    stats = pulse_statistics(main, runs[knobs.BASE], tradeoff["pulses"]["stats"], tradeoff["pulses"]["N"],
-                             level=float(tradeoff["pulses"]["level"]))
+    stats = pulse_statistics(
+        main,
+        runs[knobs.BASE],
+        tradeoff["pulses"]["stats"],
+        tradeoff["pulses"]["N"],
+        level=float(tradeoff["pulses"]["level"]),
+    )
     for ds, title in ((table, "cost and error of every setting"), (stats, "pulses per amplitude")):
-        ds.attrs.update(io.provenance({"tradeoff": tradeoff}, seed=tradeoff["seed"], title=f"Trade-off: {title}"))
+        ds.attrs.update(
+            io.provenance({"tradeoff": tradeoff}, seed=tradeoff["seed"], title=f"Trade-off: {title}")
+        )
     return table, stats
 
 
@@ -210,13 +292,18 @@ def markdown(table: xr.Dataset, quantities=None) -> str:
     relative errors, P_DEM units for P_half, absolute for <C>); the reference row of each knob marked."""
     quantities = [q for q in (quantities or QUANTITIES) if f"{q}_error" in table]
     head = ["knob", "value", "packing CPU s", "pulses CPU s"] + [
-        f"{q} ({'%' if QUANTITIES[q][2] == 'relative' else 'abs'})" for q in quantities]
+        f"{q} ({'%' if QUANTITIES[q][2] == 'relative' else 'abs'})" for q in quantities
+    ]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for k in range(table.sizes["point"]):
         p = table.isel(point=k)
         ref = str(p.reference.values) == str(p.setting.values)
-        cells = [str(p.knob.values), f"{float(p.value):.4g}" + (" (ref.)" if ref else "") +
-                 (" (config)" if str(p.setting.values) == knobs.BASE else "")]
+        cells = [
+            str(p.knob.values),
+            f"{float(p.value):.4g}"
+            + (" (ref.)" if ref else "")
+            + (" (config)" if str(p.setting.values) == knobs.BASE else ""),
+        ]
         for c in ("packing_cpu_s", "pulses_cpu_s"):
             cells.append(f"{float(p[c]):.0f}" if c in p and np.isfinite(float(p[c])) else "")
         for q in quantities:
