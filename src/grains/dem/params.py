@@ -288,6 +288,14 @@ def stability_limit(contact: ContactParams, grains: GrainParams) -> tuple[float,
     return min(normal, tangential), f"the {spring} spring of two grains of diameter d_min = {grains.d_min:g}"
 
 
+def largest_dt_fraction(contact: ContactParams, grains: GrainParams) -> float:
+    """The largest max_dt_fraction :func:`check_time_step` admits: 0.5 t_s / t_c, so that every
+    admitted dt is within half the stability limit t_s of the stiffest, lightest contact [1]."""
+    t_c, _ = shortest_collision(contact, grains)
+    t_s, _ = stability_limit(contact, grains)
+    return 0.5 * t_s / t_c
+
+
 def check_time_step(numerics: NumericsParams, contact: ContactParams, grains: GrainParams) -> None:
     """Refuse a max_dt_fraction that would admit a dt beyond half the stability limit, then a
     dt > max_dt_fraction x the shortest collision time, naming the pair and both limits.
@@ -302,7 +310,7 @@ def check_time_step(numerics: NumericsParams, contact: ContactParams, grains: Gr
           f"damping_t = {contact.damping_t:g}"
     if numerics.max_dt_fraction * t_c > 0.5 * t_s:
         raise ConfigError(f"dem.numerics.max_dt_fraction = {numerics.max_dt_fraction:g}: must be <= "
-                          f"{0.5 * t_s / t_c:.4g}, so that dt stays within half the stability limit "
+                          f"{largest_dt_fraction(contact, grains):.4g}, so that dt stays within half the stability limit "
                           f"{t_s:.4g} of {spring} (collision time {t_c:.4g}; {law})")
     limit = numerics.max_dt_fraction * t_c
     if numerics.dt > limit:

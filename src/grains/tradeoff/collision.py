@@ -21,8 +21,7 @@ from grains.dem.params import (
     DEMParams,
     GrainParams,
     NumericsParams,
-    shortest_collision,
-    stability_limit,
+    largest_dt_fraction,
 )
 from grains.dem.state import GrainState
 
@@ -37,13 +36,11 @@ def head_on(contact: ContactParams, dt: float, D: float = 1.0, speed: float = 1.
     r = 0.5 * D
     gap = 0.05 * D  # the grains start this far apart
     grains = GrainParams(n=2, d_sd=0.0, d_min=min(D, 1.0), d_max=max(D, 1.0))
-    t_c, _ = shortest_collision(contact, grains)
-    t_s, _ = stability_limit(contact, grains)  # dt is checked against half of it, as in every run
     params = DEMParams(
         contact=contact,
         grains=grains,
         box=BoxParams(8.0 * D + 4.0, 4.0 * D, 4.0 * D),
-        numerics=NumericsParams(dt=dt, gravity=0.0, max_dt_fraction=min(0.3, 0.5 * t_s / t_c)),
+        numerics=NumericsParams(dt=dt, gravity=0.0, max_dt_fraction=min(0.3, largest_dt_fraction(contact, grains))),
     )
     x = np.array([[-r - 0.5 * gap, 0.0, 2.0 * D], [r + 0.5 * gap, 0.0, 2.0 * D]])
     state = GrainState.at_rest(x, np.full(2, r))

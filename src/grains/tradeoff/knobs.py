@@ -30,7 +30,8 @@ from __future__ import annotations
 import copy
 import math
 
-from grains.dem.params import DEMParams, shortest_collision, stability_limit
+from grains.dem.params import DEMParams
+from grains.dem.params import largest_dt_fraction as params_largest_dt_fraction
 from grains.errors import ConfigError
 
 PACKING_KNOBS = ("seed", "dt", "k_n", "n", "L_x", "skin", "rest")
@@ -73,9 +74,7 @@ def largest_dt_fraction(dem: dict) -> float:
     half the stability limit t_s of the stiffest, lightest contact (:func:`check_time_step`), i.e.
     0.5 t_s / t_c, rounded down to 3 digits."""
     params = DEMParams.from_dict({k: v for k, v in dem.items() if k != "numerics"})
-    t_c, _ = shortest_collision(params.contact, params.grains)
-    t_s, _ = stability_limit(params.contact, params.grains)
-    return math.floor(500.0 * t_s / t_c) / 1000.0
+    return math.floor(1000.0 * params_largest_dt_fraction(params.contact, params.grains)) / 1000.0
 
 
 def _scaled_rest(rest: dict, speed: float) -> dict:
