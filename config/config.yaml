@@ -14,7 +14,7 @@ dem:
   focus: {sigma_x: 1.0, sigma_y: 1.0, sigma_z: 2.5}
   numerics: {dt: 5.0e-4, skin: 0.2, max_dt_fraction: 0.05, max_overlap: 0.25, gravity: 1.0}
 packing:
-  seeds: [1]
+  seeds: [1, 2, 3]       # series and single pulses on pulses.seed; the sweep on sweep.seeds
   rain: {layer: 8.0, fraction: 0.2}
   # translational rest only; 1e-2 (not 1e-3): a caged rattler can keep moving at ~2e-3 for tens of tau
   rest: {max_speed: 1.0e-2, ke_per_grain: 1.0e-6, check_every: 0.25, hold: 2, max_time: 200.0}
@@ -35,9 +35,11 @@ series:
   n_pulses: 20
   cases: {s45: 4.5, s50: 5.0, s55: 5.5, s575: 5.75, s60: 6.0, s625: 6.25, s65: 6.5, s70: 7.0}
   intermittent: s60
-sweep:
-  n_per_step: 5
-  P_DEM: [4.0, 4.5, 5.0, 5.5, 6.0, 6.5, 7.0, 7.5]
+sweep:                  # 2 cycles on each of 3 packings: the first cycle compacts a fresh rainfall packing
+  n_per_step: 5         # (its decreasing branch lies below), the second shows the loop (README "Scale")
+  cycles: 2
+  seeds: [1, 2, 3]
+  P_DEM: [5.5, 5.75, 6.0, 6.25, 6.5, 6.75, 7.0]
 model: {seed: 1, n_pulses: 1000, n_realizations: 20, cycle_realizations: 100}
 acoustics: {P_min: 1.0e+4, P_max: 1.0e+7, n_P: 61}
 stress:

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from grains.analysis import fluidized
+from grains.analysis import fluidized, hysteresis
 from grains.dem import protocols
 from grains.dem.params import DEMParams
 from grains.figures import fig2_packing, fig3_unjamming, fig4_intermittency, fig5_hysteresis, style
@@ -69,15 +69,20 @@ def test_fig4_maps_the_model_so_that_phi_one_half_coincide(tmp_path):
     assert (tmp_path / "f.png").stat().st_size > 0
 
 
-def test_fig5_closes_the_loop_at_the_top_step():
-    steps, branch = protocols.sweep_amplitudes([1.0, 2.0, 3.0])
+def test_fig5_closes_the_loop_at_the_top_step_and_draws_each_packing():
+    steps, branch, cycle = protocols.sweep_amplitudes([1.0, 2.0, 3.0])
     N = 2
-    summary = xr.Dataset({"V": ("pulse", np.array([0, 0, 1, 1, 4, 4, 3, 3, 1, 1.0])),
-                          "unjammed": ("pulse", np.zeros(10, "i1"))},
-                         coords={"pulse": np.arange(1, 11), "P_DEM": ("pulse", np.repeat(steps, N))})
-    sweep = protocols.with_steps(summary, N, branch)
-    np.testing.assert_allclose(sweep.V_norm_mean, [0, 0.25, 1, 0.75, 0.25])
+    sweeps = {}
+    for seed, V in ((1, [0, 0, 1, 1, 4, 4, 3, 3, 1, 1.0]), (2, [0, 0, 2, 2, 4, 4, 4, 4, 2, 2.0])):
+        summary = xr.Dataset({"V": ("pulse", np.array(V)), "unjammed": ("pulse", np.zeros(10, "i1"))},
+                             coords={"pulse": np.arange(1, 11), "P_DEM": ("pulse", np.repeat(steps, N))})
+        sweeps[seed] = protocols.with_steps(summary, N, branch, cycle)
+    np.testing.assert_allclose(sweeps[1].V_norm_mean, [0, 0.25, 1, 0.75, 0.25])
+    loop = hysteresis.loop(sweeps)
     with style.context():
-        fig = fig5_hysteresis.build(sweep)
-    down_line = [l for l in fig.axes[0].get_lines() if l.get_linestyle() == "-"][1]
-    np.testing.assert_allclose(down_line.get_xdata(), [3.0, 2.0, 1.0])  # starts at the top step
+        fig = fig5_hysteresis.build(loop)
+    lines = [line for line in fig.axes[0].get_lines() if line.get_linestyle() == "-"]
+    assert len(lines) == 6                                # per branch: 2 packings, then the mean
+    np.testing.assert_allclose(lines[5].get_xdata(), [3.0, 2.0, 1.0])  # the decreasing line starts at the top
+    np.testing.assert_allclose(lines[5].get_ydata(), [1.0, 0.875, 0.375])
+    assert "none" in fig.axes[0].texts[0].get_text()      # phi never crosses 1/2

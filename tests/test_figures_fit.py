@@ -39,9 +39,9 @@ def test_fig6_from_the_stage_datasets(tmp_path, stats, settled):
 
 def test_model_fit_figure_with_and_without_a_sweep(tmp_path, dem_like):  # noqa: F811
     """Two panels with a sweep (model lines on both branches), one without; parameter text on (a)."""
-    summaries, sweep = dem_like
-    fig = fig_model_fit.build(dem_fit.fit_stage(summaries, sweep, CFG))
+    summaries, sweeps = dem_like
+    fig = fig_model_fit.build(dem_fit.fit_stage(summaries, sweeps, CFG))
     _check_written(tmp_path, fig, "fit")
     assert len(fig.axes) == 2 and "Sigma" in fig.axes[0].texts[0].get_text()
-    fig = fig_model_fit.build(dem_fit.fit_stage(summaries, None, CFG))
+    fig = fig_model_fit.build(dem_fit.fit_stage(summaries, [], CFG))
     assert len(fig.axes) == 1 and np.isfinite(float(fig.axes[0].get_xlim()[1]))

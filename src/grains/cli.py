@@ -7,6 +7,7 @@ Each stage reads a config file (validated like the workflow's) and writes netCDF
     python -m grains pulse-series --config config/config.yaml --case intermittent PACKING.nc SUMMARY REST LAST
     python -m grains sweep --config config/config.yaml PACKING.nc SUMMARY REST LAST
     python -m grains phi SUMMARY... OUT.nc            (case names from the folder of each summary)
+    python -m grains hysteresis SWEEP_SUMMARY... OUT.nc   (seeds from the names seed<k>_summary.nc)
     python -m grains model --config config/config.yaml PHI SEQUENCE CYCLE
     python -m grains acoustics --config config/config.yaml PROFILES FORCES
     python -m grains force-field --config config/config.yaml OUT.nc
@@ -61,6 +62,7 @@ def _parser() -> argparse.ArgumentParser:
     stage("sweep", "amplitudes up then down", ["summary", "rest", "last"], packing=True, threads=True,
           checkpoint=True)
     stage("phi", "phi against P_DEM from series summaries", ["summaries"], config=False)
+    stage("hysteresis", "the measured cycle of the sweeps, pooled over packings", ["summaries"], config=False)
     stage("model", "two-state model curves", ["phi", "sequence", "cycle"])
     stage("acoustics", "pressure profiles and force estimates", ["profiles", "forces"])
     stage("force-field", "the focused force on two planes, in dB", ["output"])
@@ -111,6 +113,9 @@ def main(argv: list[str] | None = None) -> int:
         *inputs, output = args.summaries
         ds = fluidized.fraction_against_amplitude({Path(p).parent.name: io.read(p) for p in inputs})
         io.write(ds, output, attrs=io.provenance({"inputs": inputs}, title="phi(P_DEM)"))
+    elif args.stage == "hysteresis":
+        *inputs, output = args.summaries
+        io.write(stages.hysteresis(inputs), output)
     elif args.stage == "model":
         for ds, path in zip(stages.model_curves(cfg["model"]), (args.phi, args.sequence, args.cycle)):
             io.write(ds, path)

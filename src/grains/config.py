@@ -52,7 +52,11 @@ def validate(config: dict) -> dict:
     for regime, case in config["stress"]["regimes"].items():
         _check(case in series["cases"], f"stress.regimes.{regime}", case,
                f"one of series.cases = {sorted(series['cases'])}")
-    P = config["sweep"]["P_DEM"]
+    sweep = config["sweep"]
+    sweep.setdefault("seeds", [pulses["seed"]])
+    outside = [s for s in sweep["seeds"] if s not in config["packing"]["seeds"]]
+    _check(not outside, "sweep.seeds", sweep["seeds"], f"each one of packing.seeds = {config['packing']['seeds']}")
+    P = sweep["P_DEM"]
     _check(all(b > a for a, b in zip(P, P[1:])), "sweep.P_DEM", P, "strictly increasing")
     model = config["model"]
     _check(model["sigma_max"] > model["sigma_min"], "model.sigma_max", model["sigma_max"],

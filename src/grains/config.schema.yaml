@@ -161,10 +161,21 @@ properties:
   sweep:
     type: object
     additionalProperties: false
-    description: "Fig. 5: amplitudes swept up then down, N pulses per step, on one packing"
+    description: "Fig. 5: amplitudes swept up then down, N pulses per step, on each packing of seeds"
     required: [P_DEM]
     properties:
       n_per_step: {type: integer, minimum: 1, default: 5, description: "pulses per amplitude step, N >= 1 (paper's DEM: 5)"}
+      cycles:
+        type: integer
+        minimum: 1
+        default: 1
+        description: "up-then-down cycles run back to back on each packing, >= 1; the last is measured, the earlier ones prepare the packing (the experiments' two cycles, Sec. III.C)"
+      seeds:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: integer, minimum: 0}
+        description: "packings swept (each one of packing.seeds; default [pulses.seed]); Fig. 5 averages their last cycles"
       P_DEM:
         type: array
         minItems: 2

@@ -31,13 +31,15 @@ SAFETY_MEM = 2.0
 
 
 def pulses_per_job(config: dict, stage: str) -> int:
-    """Pulses one job of a stage runs: single 1, series series.n_pulses, sweep n_per_step per step."""
+    """Pulses one job of a stage runs: single 1, series series.n_pulses, sweep n_per_step per step of
+    its sweep.cycles cycles."""
     if stage == "single":
         return 1
     if stage == "series":
         return config["series"]["n_pulses"]
     if stage == "sweep":
-        return config["sweep"]["n_per_step"] * len(sweep_amplitudes(config["sweep"]["P_DEM"])[0])
+        sweep = config["sweep"]
+        return sweep["n_per_step"] * len(sweep_amplitudes(sweep["P_DEM"], sweep.get("cycles", 1))[0])
     raise ValueError(f"stage = {stage!r}: must be one of 'single', 'series', 'sweep'")
 
 

@@ -100,3 +100,26 @@ def force_field(dem: dict, cell: float = 0.1) -> xr.Dataset:
     ds = fig2_packing.force_field(DEMParams.from_dict(dem), cell)
     ds.attrs.update(io.provenance({"dem": dem}, title="Focused force field"))
     return ds
+
+
+def hysteresis(sweep_files) -> xr.Dataset:
+    """Stage 4: the measured cycle of the sweeps, pooled over their packings (Fig. 5); the seed of
+    each sweep is read from its file name, ``seed<k>_summary.nc``."""
+    import re
+    from pathlib import Path
+
+    from grains.analysis import hysteresis as loop
+
+    sweeps = {}
+    for path in map(Path, sweep_files):
+        match = re.fullmatch(r"seed(\d+)_summary\.nc", path.name)
+        if match is None:
+            raise ValueError(f"hysteresis: {path} is not named seed<k>_summary.nc")
+        sweeps[int(match.group(1))] = io.read(path)
+    ds = loop.loop(sweeps)
+    ds.attrs.update(io.provenance({"inputs": [str(p) for p in sweep_files]},
+                                  title="Hysteresis loop of the amplitude sweep"))
+    LOG.info("hysteresis over seeds %s: P+ = %.3g, P- = %.3g, A_phi = %.3g, A_V = %.3g", sorted(sweeps),
+             float(ds.P_plus), float(ds.P_minus), float(ds.area_phi), float(ds.area_V))
+    return ds
+

@@ -34,9 +34,9 @@ def test_protocol_refuses_T_on_off_the_frame_grid():
 
 
 def test_sweep_goes_up_then_retraces_down_without_repeating_the_top():
-    P, branch = protocols.sweep_amplitudes([1.0, 2.0, 3.0])
+    P, branch, cycle = protocols.sweep_amplitudes([1.0, 2.0, 3.0])
     assert P.tolist() == [1.0, 2.0, 3.0, 2.0, 1.0]
-    assert branch.tolist() == [1, 1, 1, 0, 0]
+    assert branch.tolist() == [1, 1, 1, 0, 0] and cycle.tolist() == [0] * 5
 
 
 @pytest.mark.slow

@@ -26,19 +26,20 @@ def summary_like(P, rng):
 
 @pytest.fixture(scope="module")
 def dem_like():
-    """6 series of 300 pulses (P_DEM 9-11.5) and one sweep 8 -> 12 -> 8 by 0.5, N = 10."""
+    """6 series of 300 pulses (P_DEM 9-11.5) and two sweeps (two packings) of two cycles 8 -> 12 -> 8
+    by 0.5, N = 10."""
     rng = np.random.default_rng(2)
     summaries = {f"s{P:g}": summary_like(np.full(300, P), rng) for P in (9.0, 9.5, 10.0, 10.5, 11.0, 11.5)}
-    steps, branch = protocols.sweep_amplitudes(np.arange(8.0, 12.01, 0.5))
-    sweep = protocols.with_steps(summary_like(np.repeat(steps, 10), rng), 10, branch)
-    return summaries, sweep
+    steps, branch, cycle = protocols.sweep_amplitudes(np.arange(8.0, 12.01, 0.5), cycles=2)
+    sweeps = [protocols.with_steps(summary_like(np.repeat(steps, 10), rng), 10, branch, cycle) for _ in range(2)]
+    return summaries, sweeps
 
 
 def test_sequences_pack_every_pulse_at_P_DEM_squared(dem_like):
-    summaries, sweep = dem_like
-    data = dem_fit.sequences(list(summaries.values()), sweep)
-    assert data.m.size == 6 * 300 + sweep.sizes["pulse"] and data.m0.tolist() == [0] * 7
-    np.testing.assert_array_equal(data.levels, np.unique(np.r_[sweep.P_DEM.values, 9.0, 11.5] ** 2))
+    summaries, sweeps = dem_like
+    data = dem_fit.sequences(list(summaries.values()), sweeps)
+    assert data.m.size == 6 * 300 + 2 * sweeps[0].sizes["pulse"] and data.m0.tolist() == [0] * 8
+    np.testing.assert_array_equal(data.levels, np.unique(np.r_[sweeps[0].P_DEM.values, 9.0, 11.5] ** 2))
 
 
 def test_fit_recovers_the_parameters_and_sets_the_dem_beside_the_model(dem_like):
@@ -46,35 +47,36 @@ def test_fit_recovers_the_parameters_and_sets_the_dem_beside_the_model(dem_like)
     parameter); log L at the estimate >= at the truth; the DEM's phi is the mean of unjammed with binomial
     errors; the fitted model's phi = 1/2 within 0.3 of the DEM's P_half (phi rises from 0.05 to 0.98 over
     0.5 in P_DEM here)."""
-    summaries, sweep = dem_like
-    fit = dem_fit.fit_stage(summaries, sweep, CFG)
+    summaries, sweeps = dem_like
+    fit = dem_fit.fit_stage(summaries, sweeps, CFG)
     for name in likelihood.NAMES:
         row = fit.sel(parameter=name)
         assert abs(float(row.estimate) - getattr(TRUE, name)) < 3.0 * float(row.se_wald), name
-    data = dem_fit.sequences(list(summaries.values()), sweep)
+    data = dem_fit.sequences(list(summaries.values()), sweeps)
     assert float(fit.log_likelihood) >= likelihood.log_likelihood(data, TRUE, n_bins=300)
     phi = np.array([float(s.unjammed.mean()) for s in summaries.values()])
     np.testing.assert_array_equal(fit.phi_dem.values, phi)
     np.testing.assert_allclose(fit.phi_dem_err.values, np.sqrt(phi * (1 - phi) / 300), rtol=1e-12)
     assert abs(float(fit.P_half_model) - float(fit.P_half_dem)) < 0.3
-    np.testing.assert_array_equal(fit.phi_step_dem.values, sweep.phi_step.values)
-    assert fit.sizes["step"] == sweep.sizes["step"] and np.isnan(fit.lower).all()  # profile off
+    measured = [protocols.last_cycle(s).phi_step.values for s in sweeps]   # the second cycle, pooled
+    np.testing.assert_allclose(fit.phi_step_dem.values, np.mean(measured, axis=0), rtol=1e-12)
+    assert fit.sizes["step"] == 17 and int(fit.n_sweeps) == 2 and np.isnan(fit.lower).all()  # profile off
 
 
 def test_fit_without_sweep_has_no_cycle_and_refuses_unknown_keys(dem_like):
     summaries, _ = dem_like
-    fit = dem_fit.fit_stage(list(summaries.values()), None, CFG)
+    fit = dem_fit.fit_stage(list(summaries.values()), [], CFG)
     assert "step" not in fit.dims and fit.n_sequences == 6
     with pytest.raises(ConfigError, match="unknown keys"):
-        dem_fit.fit_stage(summaries, None, {"n_bin": 10})
+        dem_fit.fit_stage(summaries, [], {"n_bin": 10})
 
 
 @pytest.mark.slow
 def test_profile_intervals_of_the_fit_cover_the_truth(dem_like):
     """99 % profile intervals contain the true parameters (fixed seed) or are unbounded on that side
     (beta_f: the data bound it only from below). Takes ~25 s."""
-    summaries, sweep = dem_like
-    fit = dem_fit.fit_stage(summaries, sweep, {**CFG, "profile": True, "level": 0.99})
+    summaries, sweeps = dem_like
+    fit = dem_fit.fit_stage(summaries, sweeps, {**CFG, "profile": True, "level": 0.99})
     for name in likelihood.NAMES:
         row = fit.sel(parameter=name)
         lo, hi = float(row.lower), float(row.upper)

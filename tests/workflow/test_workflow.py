@@ -20,7 +20,8 @@ pytestmark = pytest.mark.slow
 
 
 @pytest.mark.parametrize("config, expected", [
-    ("config/config.yaml", {"run_pulse_series": 8, "run_single_pulse": 3, "run_amplitude_sweep": 1}),
+    ("config/config.yaml", {"run_pulse_series": 8, "run_single_pulse": 3, "run_amplitude_sweep": 3,
+                            "make_packing": 3, "make_hysteresis": 1}),
     ("config/paper.yaml", {"run_pulse_series": 6, "run_single_pulse": 3, "run_amplitude_sweep": 1}),
 ])
 def test_dry_run_builds_the_whole_dag(tmp_path, config, expected):
@@ -72,13 +73,27 @@ def test_a_changed_parameter_reruns_its_stage_and_downstream_only(tiny):
         jobs = planned(snakemake(tiny, "-n"))
     finally:
         config.write_text(original)
-    assert jobs == {"run_amplitude_sweep": 1, "plot_fig5_hysteresis": 1, "fit_model_to_dem": 1,
+    assert jobs == {"run_amplitude_sweep": 1, "make_hysteresis": 1, "plot_fig5_hysteresis": 1, "fit_model_to_dem": 1,
                     "plot_fig_model_fit": 1, "all": 1}
+
+
+def test_another_packing_seed_runs_only_its_packing_its_sweep_and_what_pools_the_sweeps(tiny):
+    """Seeds name files, they are not params: adding one reruns no existing packing or sweep."""
+    config = tiny / "config" / "config.yaml"
+    original = _edited(config, "  seeds: [1]", "  seeds: [1, 2]")
+    _edited(config, "n_per_step: 2", "n_per_step: 2\n  seeds: [1, 2]")
+    try:
+        jobs = planned(snakemake(tiny, "-n"))
+    finally:
+        config.write_text(original)
+    assert jobs == {"make_packing": 1, "run_amplitude_sweep": 1, "make_hysteresis": 1, "plot_fig5_hysteresis": 1,
+                    "fit_model_to_dem": 1, "plot_fig_model_fit": 1, "all": 1}
 
 
 @pytest.mark.parametrize("module, expected", [
     ("figures/fig5_hysteresis.py", {"plot_fig5_hysteresis": 1, "all": 1}),
     ("dem/protocols.py", {"run_single_pulse": 2, "run_pulse_series": 2, "run_amplitude_sweep": 1, "make_phi": 1,
+                          "make_hysteresis": 1,
                           "plot_fig3_unjamming": 1, "plot_fig4_intermittency": 1, "plot_fig5_hysteresis": 1,
                           "make_stress_maps": 2, "make_map_statistics": 1, "make_mean_map": 1,
                           "make_force_chains": 1, "make_structure_auc": 1, "plot_fig6_chains": 1,

@@ -26,12 +26,13 @@ def canonical(obj):
     return json.dumps(obj, sort_keys=True, separators=(",", ":"), allow_nan=False)
 
 
-def section_json(*keys):
-    """One config section as canonical JSON: the params Snakemake compares."""
+def section_json(*keys, drop=()):
+    """One config section as canonical JSON: the params Snakemake compares; ``drop`` leaves out its
+    keys that only name files (seeds), so that adding a seed reruns no existing job."""
     node = config
     for key in keys:
         node = node[key]
-    return canonical(node)
+    return canonical({k: v for k, v in node.items() if k not in drop})
 
 
 def code(*parts):
@@ -108,8 +109,8 @@ def intermittent_summary():
     return f"results/pulses/series/{config['series']['intermittent']}/seed{seed()}_summary.nc"
 
 
-def sweep_summary():
-    return f"results/pulses/sweep/seed{seed()}_summary.nc"
+def sweep_summaries():
+    return expand("results/pulses/sweep/seed{seed}_summary.nc", seed=config["sweep"]["seeds"])
 
 
 FIGURES = ("fig1b_profiles", "fig2_packing", "fig3_unjamming", "fig4_intermittency", "fig5_hysteresis",

@@ -86,7 +86,7 @@ rule plot_fig4_intermittency:
 
 rule plot_fig5_hysteresis:
     input:
-        sweep_summary(),
+        "results/statistics/hysteresis.nc",
     output:
         pdf=report("results/figures/fig5_hysteresis.pdf", caption="../report/fig5_hysteresis.rst", category="DEM"),
         png="results/figures/fig5_hysteresis.png",

@@ -5,7 +5,7 @@
 rule fit_model_to_dem:
     input:
         summaries=series_summaries(),
-        sweep=sweep_summary(),
+        sweeps=sweep_summaries(),
     output:
         "results/model/dem_fit.nc",
     log:
@@ -19,6 +19,7 @@ rule fit_model_to_dem:
     params:
         fit=section_json("fit"),
         code=code("model/dem_fit.py", "model/likelihood.py", "model/two_state.py", "analysis/fluidized.py",
+                  "analysis/hysteresis.py",
                   "io.py"),
     script:
         "../scripts/fit_model_to_dem.py"

@@ -11,7 +11,7 @@ rule make_packing:
         runtime=dem_job("packing")["runtime"],
     params:
         dem=section_json("dem"),
-        packing=section_json("packing"),
+        packing=section_json("packing", drop=("seeds",)),
         code=code(*ENGINE, "io.py", "stages.py:packing"),
     script:
         "../scripts/make_packing.py"

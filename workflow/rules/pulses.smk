@@ -1,4 +1,5 @@
-# Stage 2: the three pulse protocols of Sec. III on the packing of seed pulses.seed.
+# Stage 2: the three pulse protocols of Sec. III: single pulses and series on the packing of seed
+# pulses.seed, the sweep on each packing of sweep.seeds.
 # Series and sweep keep a resumable checkpoint after every pulse in results/checkpoints/ (outside
 # the declared outputs, which Snakemake deletes before a job runs), removed once the outputs exist.
 
@@ -67,7 +68,7 @@ rule run_amplitude_sweep:
     params:
         dem=section_json("dem"),
         pulses=section_json("pulses"),
-        sweep=section_json("sweep"),
+        sweep=section_json("sweep", drop=("seeds",)),
         code=code(*PULSES),
     script:
         "../scripts/run_amplitude_sweep.py"

@@ -1,4 +1,4 @@
-# Stage 4: statistics over pulses (phi against amplitude; the stress statistics of issue 4 join here).
+# Stage 4: statistics over pulses: phi against amplitude, the hysteresis loop of the sweeps.
 
 
 rule make_phi:
@@ -18,3 +18,24 @@ rule make_phi:
         code=code("analysis/fluidized.py", "model/two_state.py", "io.py"),
     script:
         "../scripts/make_phi.py"
+
+
+rule make_hysteresis:
+    input:
+        sweep_summaries(),
+    output:
+        "results/statistics/hysteresis.nc",
+    log:
+        "results/logs/make_hysteresis/hysteresis.log",
+    benchmark:
+        "results/benchmarks/make_hysteresis/hysteresis.tsv"
+    threads: 1
+    resources:
+        mem_mb=LIGHT_JOB["mem_mb"],
+        runtime=LIGHT_JOB["runtime"],
+    params:
+        code=code("analysis/hysteresis.py", "stages.py:hysteresis", "model/two_state.py", "dem/protocols.py",
+                  "io.py"),
+    script:
+        "../scripts/make_hysteresis.py"
+

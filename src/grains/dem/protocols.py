@@ -194,11 +194,16 @@ def _flag(long_name: str) -> dict:
 
 
 # ------------------------------------------------------------------------------------------ series
-def sweep_amplitudes(P_up) -> tuple[np.ndarray, np.ndarray]:
-    """Steps of the sweep: P_up in order, then back down without repeating the top; branch 1 up, 0 down."""
+def sweep_amplitudes(P_up, cycles: int = 1) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Steps of the sweep: P_up in order, then back down without repeating the top, ``cycles`` times
+    back to back (a later cycle starts again from the bottom of P_up). Returns (P_DEM per step,
+    branch per step: 1 up, 0 down, cycle per step: 0, 1, ...)."""
     up = np.asarray(P_up, float)
     down = up[-2::-1]
-    return np.concatenate([up, down]), np.concatenate([np.ones(up.size, "i1"), np.zeros(down.size, "i1")])
+    one = np.concatenate([up, down])
+    branch = np.concatenate([np.ones(up.size, "i1"), np.zeros(down.size, "i1")])
+    return (np.tile(one, cycles), np.tile(branch, cycles),
+            np.repeat(np.arange(cycles, dtype="i1"), one.size))
 
 
 def pulse_series(packing: xr.Dataset, dem: dict, pulses: dict, P_DEM, threads: int = 1,
@@ -320,14 +325,21 @@ def _records_from(ds: xr.Dataset) -> list[dict]:
     return out
 
 
-def with_steps(summary: xr.Dataset, n_per_step: int, branch: np.ndarray) -> xr.Dataset:
-    """Sweep summary: V / V_max (V_max over the whole sweep) averaged per step, sd over its N pulses."""
-    V = summary.V.values / summary.V.values.max()
+def with_steps(summary: xr.Dataset, n_per_step: int, branch: np.ndarray, cycle: np.ndarray | None = None
+               ) -> xr.Dataset:
+    """Sweep summary: V / V_max averaged per step, sd over its N pulses, and the fraction of them that
+    unjam. V_max is the largest V of the last cycle (the measured one: earlier cycles prepare the
+    packing, Sec. III.C), so V / V_max may exceed 1 in a preparation cycle."""
+    branch = np.asarray(branch)
+    cycle = np.zeros(branch.size, "i1") if cycle is None else np.asarray(cycle)
+    last = np.repeat(cycle == cycle.max(), n_per_step)
+    V = summary.V.values / summary.V.values[last].max()
     steps = V.reshape(-1, n_per_step)
     P = summary.P_DEM.values.reshape(-1, n_per_step)[:, 0]
     out = summary.assign_coords(step_of_pulse=("pulse", np.repeat(np.arange(steps.shape[0]), n_per_step),
                                                plain("amplitude step of the pulse")))
-    out["V_norm_mean"] = ("step", steps.mean(axis=1), plain("V / V_max, mean over the N pulses of the step"))
+    out["V_norm_mean"] = ("step", steps.mean(axis=1), plain("V / V_max, mean over the N pulses of the step "
+                                                            "(V_max: largest V of the last cycle)"))
     out["V_norm_sd"] = ("step", steps.std(axis=1), plain("V / V_max, standard deviation over the N pulses"))
     out["phi_step"] = ("step", summary.unjammed.values.reshape(-1, n_per_step).mean(axis=1),
                        plain("fraction of the N pulses of the step that unjam"))
@@ -336,14 +348,25 @@ def with_steps(summary: xr.Dataset, n_per_step: int, branch: np.ndarray) -> xr.D
         P_DEM_step=("step", P, plain("pulse amplitude P_DEM = sqrt(F / m g)")),
         branch=("step", branch.astype("i1"), {**plain("branch of the sweep"), "flag_values": np.array([0, 1], "i1"),
                                               "flag_meanings": "decreasing increasing"}),
+        cycle=("step", cycle.astype("i1"), plain("up-then-down cycle of the step (the last one is measured)")),
         N=((), int(n_per_step), plain("pulses per amplitude step, N")),
     )
+
+
+def last_cycle(sweep: xr.Dataset) -> xr.Dataset:
+    """The steps of a sweep summary's last (measured) cycle."""
+    return sweep.isel(step=sweep.cycle.values == sweep.cycle.values.max())
 
 
 # ------------------------------------------------------------------------------------------ stages
 def protocol_section(pulses: dict) -> dict:
     """The ``pulses`` config section without the packing seed (which names files, not physics)."""
     return {k: v for k, v in pulses.items() if k != "seed"}
+
+
+def sweep_section(sweep: dict) -> dict:
+    """The ``sweep`` config section without its packing seeds (which name files, not physics)."""
+    return {k: v for k, v in sweep.items() if k != "seeds"}
 
 
 def checkpoint_dir(root, rule: str, name: str, params: dict) -> Path:
@@ -368,12 +391,14 @@ def series_stage(packing: xr.Dataset, dem: dict, pulses: dict, case: dict, threa
 
 def sweep_stage(packing: xr.Dataset, dem: dict, pulses: dict, sweep: dict, threads: int = 1,
                 checkpoint=None) -> tuple[xr.Dataset, xr.Dataset, xr.Dataset]:
-    """Stage 2c: sweep.P_DEM up then down, sweep.n_per_step pulses per step (Fig. 5)."""
-    steps, branch = sweep_amplitudes(sweep["P_DEM"])
+    """Stage 2c: sweep.P_DEM up then down, sweep.cycles times back to back on one packing,
+    sweep.n_per_step pulses per step (Fig. 5)."""
+    sweep = sweep_section(sweep)
+    steps, branch, cycle = sweep_amplitudes(sweep["P_DEM"], int(sweep.get("cycles", 1)))
     N = int(sweep.get("n_per_step", 5))
     summary, rest, last = pulse_series(packing, dem, protocol_section(pulses), np.repeat(steps, N),
                                        threads=threads, checkpoint_dir=checkpoint)
-    summary = with_steps(summary, N, branch)
+    summary = with_steps(summary, N, branch, cycle)
     return _with_provenance((summary, rest, last), {"dem": dem, "pulses": pulses, "sweep": sweep}, threads,
                             "Amplitude sweep up then down")
 

@@ -23,7 +23,7 @@ import numpy as np
 import xarray as xr
 
 from grains import io
-from grains.analysis import fluidized
+from grains.analysis import fluidized, hysteresis
 from grains.errors import ConfigError
 from grains.io import plain
 from grains.model import likelihood, two_state
@@ -36,13 +36,12 @@ STRESS = "m g"  # unit of sigma_p = a P_DEM^2 with a = 1
 LOG = logging.getLogger("grains")
 
 
-def sequences(summaries, sweep_summary: xr.Dataset | None, scale: float = 1.0) -> likelihood.Sequences:
-    """Pack the unjammed sequences (constant-amplitude series, then the sweep) with sigma_p = a P_DEM^2."""
-    m_list = [s.unjammed.values for s in summaries]
-    s_list = [likelihood.sigma_p_from_dem(s.P_DEM.values, scale) for s in summaries]
-    if sweep_summary is not None:
-        m_list.append(sweep_summary.unjammed.values)
-        s_list.append(likelihood.sigma_p_from_dem(sweep_summary.P_DEM.values, scale))
+def sequences(summaries, sweeps=(), scale: float = 1.0) -> likelihood.Sequences:
+    """Pack the unjammed sequences (constant-amplitude series, then each sweep, all its cycles) with
+    sigma_p = a P_DEM^2."""
+    runs = list(summaries) + list(sweeps)
+    m_list = [s.unjammed.values for s in runs]
+    s_list = [likelihood.sigma_p_from_dem(s.P_DEM.values, scale) for s in runs]
     return likelihood.pack(m_list, s_list, m0=0)
 
 
@@ -81,7 +80,7 @@ def _parameter_vars(data, result, cfg) -> tuple[dict, dict]:
         "se_wald": ("parameter", se, plain("Wald standard error from the observed information")),
         "log_likelihood": ((), result.log_likelihood, plain("maximum log-likelihood of the DEM sequences")),
         "n_observed": ((), int(data.m.size), plain("pulses fitted")),
-        "n_sequences": ((), int(data.m0.size), plain("sequences fitted (series and sweep)")),
+        "n_sequences": ((), int(data.m0.size), plain("sequences fitted (series and sweeps)")),
     }
     coords = {"parameter": ("parameter", np.array(names), plain("two-state model parameter")),
               "parameter_units": ("parameter", np.array(units_of),
@@ -109,46 +108,52 @@ def _model_phi(params, P_dem_obs, cfg, rng) -> tuple[dict, dict, np.ndarray]:
     return data_vars, coords, P
 
 
-def _cycle_vars(params, sweep: xr.Dataset, cfg, rng) -> tuple[dict, dict]:
-    """The fitted model on the DEM sweep's steps: per-step phi, mean and sd over realizations."""
+def _cycle_vars(params, sweeps, cfg, rng) -> tuple[dict, dict]:
+    """The fitted model on the DEM sweeps' protocol (all cycles, from m_0 = 0): per-step phi of the
+    last cycle, mean and sd over realizations, beside the DEM's, pooled over the sweeps' packings."""
+    sweep = sweeps[0]
     N = int(sweep.N)
-    P_step = sweep.P_DEM_step.values
-    sigma = likelihood.sigma_p_from_dem(np.repeat(P_step, N), float(cfg["scale"]))
+    sigma = likelihood.sigma_p_from_dem(np.repeat(sweep.P_DEM_step.values, N), float(cfg["scale"]))
     n_real = int(cfg["cycle_realizations"])
     m, _ = two_state.simulate(sigma, params, rng, n_real, m0=0)
-    phi_r = m.reshape(P_step.size, N, n_real).mean(axis=1)
+    measured = sweep.cycle.values == sweep.cycle.values.max()
+    phi_r = m.reshape(sweep.sizes["step"], N, n_real).mean(axis=1)[measured]
+    dem = hysteresis.loop(dict(enumerate(sweeps)))
     d = ("step",)
     data_vars = {
         "phi_step_model": (d, phi_r.mean(axis=1), plain("fitted model: fraction of the N pulses of a step that "
                                                         "unjam, mean over realizations")),
         "phi_step_model_sd": (d, phi_r.std(axis=1), plain("fitted model: sd of the step fraction over "
                                                           "realizations")),
-        "phi_step_dem": (d, sweep.phi_step.values, plain("DEM: fraction of the N pulses of a step that unjam")),
-        "V_norm_mean": (d, sweep.V_norm_mean.values, sweep.V_norm_mean.attrs),
-        "V_norm_sd": (d, sweep.V_norm_sd.values, sweep.V_norm_sd.attrs),
+        "phi_step_dem": (d, dem.phi_step.values, plain("DEM: fraction of the pulses of a step that unjam, "
+                                                       "over the packings")),
+        "V_norm_mean": (d, dem.V_norm_mean.values, dem.V_norm_mean.attrs),
+        "V_norm_sd": (d, dem.V_norm_sd.values, dem.V_norm_sd.attrs),
     }
-    coords = {"step": ("step", sweep.step.values, sweep.step.attrs),
-              "P_DEM_step": (d, P_step, sweep.P_DEM_step.attrs),
-              "branch": (d, sweep.branch.values, sweep.branch.attrs),
+    coords = {"step": ("step", dem.step.values, dem.step.attrs),
+              "P_DEM_step": (d, dem.P_DEM_step.values, dem.P_DEM_step.attrs),
+              "branch": (d, dem.branch.values, dem.branch.attrs),
               "N": ((), N, plain("pulses per amplitude step, N")),
+              "n_sweeps": ((), len(sweeps), plain("DEM sweeps (packings) pooled")),
               "cycle_realizations": ((), n_real, plain("model realizations of the sweep"))}
     return data_vars, coords
 
 
-def fit_stage(summaries, sweep_summary: xr.Dataset | None, fit_cfg: dict) -> xr.Dataset:
+def fit_stage(summaries, sweeps, fit_cfg: dict) -> xr.Dataset:
     """Fit the two-state model to the DEM's pulse outcomes and run it on the DEM's protocols.
 
     Parameters
     ----------
     summaries : list (or {case: summary}) of constant-amplitude series summaries (unjammed, P_DEM per pulse).
-    sweep_summary : the sweep summary (with its steps, :func:`protocols.with_steps`), or None.
+    sweeps : the sweep summaries (with their steps, :func:`protocols.with_steps`), one per packing;
+        empty for none. All cycles enter the fit; the comparison is on the last cycle.
     fit_cfg : ``scale`` a [1], ``n_bins`` of the likelihood grid, ``level`` of the intervals, ``profile``
         (profile intervals or not: ~1 min), ``start`` {Sigma0, omega, beta_f, beta_j} in [a m g] and
         [(a m g)-1] (default :func:`default_start`), ``seed``, ``n_pulses``, ``n_realizations``, ``n_P``
         (the model's phi curve) and ``cycle_realizations``; defaults :data:`DEFAULTS`.
 
     Returns one dataset: parameters with intervals (``parameter``), the DEM's phi with binomial errors
-    (``P_DEM``), the fitted model's phi (``P_model``) and, with a sweep, both cycles (``step``).
+    (``P_DEM``), the fitted model's phi (``P_model``) and, with sweeps, the measured cycle (``step``).
     """
     unknown = sorted(set(fit_cfg) - set(DEFAULTS) - {"start"})
     if unknown:
@@ -158,7 +163,8 @@ def fit_stage(summaries, sweep_summary: xr.Dataset | None, fit_cfg: dict) -> xr.
     if not by_case:
         raise ConfigError("fit: no constant-amplitude series given")
     phi = fluidized.fraction_against_amplitude(by_case)
-    data = sequences(list(by_case.values()), sweep_summary, float(cfg["scale"]))
+    sweeps = list(sweeps)
+    data = sequences(list(by_case.values()), sweeps, float(cfg["scale"]))
     start = two_state.TwoStateParams(**cfg["start"]) if "start" in cfg else default_start(phi, float(cfg["scale"]))
     result = likelihood.fit(data, start, n_bins=int(cfg["n_bins"]))
     data_vars, coords = _parameter_vars(data, result, cfg)
@@ -182,12 +188,12 @@ def fit_stage(summaries, sweep_summary: xr.Dataset | None, fit_cfg: dict) -> xr.
                    "P_half_dem": ((), float(phi.P_half), plain("DEM: P_DEM where phi crosses 1/2")),
                    "scale": ((), float(cfg["scale"]), plain("scale a of sigma_p = a P_DEM^2"))})
     rng = np.random.default_rng(int(cfg["seed"]))
-    P_obs = np.concatenate([phi.P_DEM.values] + ([sweep_summary.P_DEM.values] if sweep_summary is not None else []))
+    P_obs = np.concatenate([phi.P_DEM.values] + [s.P_DEM.values for s in sweeps])
     v, c, _ = _model_phi(result.params, P_obs, cfg, rng)
     data_vars.update(v)
     coords.update(c)
-    if sweep_summary is not None:
-        v, c = _cycle_vars(result.params, sweep_summary, cfg, rng)
+    if sweeps:
+        v, c = _cycle_vars(result.params, sweeps, cfg, rng)
         data_vars.update(v)
         coords.update(c)
     out = xr.Dataset(data_vars, coords)
