@@ -1,9 +1,10 @@
-# Default configuration: what `snakemake --cores 2` runs; the whole DAG (38 jobs) took 8 min 8 s on this
+# Default configuration: what `snakemake --cores 2` runs; the whole DAG (43 jobs) took 20 min 18 s on this
 # 2-core machine (idle, numba cache warm). A reduced scene of the paper (Sec. II.D), chosen from measurements (README: "Scale"):
 # 1,000 grains in a 6 x 12 x 24 box (a pile about 13 d high instead of ~33 d), the paper's contact law,
 # time step and focal spot, T_on = 2 instead of ~10. The regimes sit at lower amplitudes than the
 # paper's 4.4 / 9.5 / 11: measured on this scene (20 pulses each), phi = 0 up to P_DEM = 5.5, 0.25 at
-# 5.75, 0.75 at 6.0 (intermittent), 0.95 at 6.25, 1 from 6.5 on. Settings justified by the speed/accuracy
+# 5.75, 0.75 at 6.0 (intermittent), 0.95 at 6.25, 1 from 6.5 on; the sweep's second cycles show the
+# hysteresis loop (3 packings: A_phi = 0.23 +- 0.08, P+ = 6.48, P- = 6.33). Settings justified by the speed/accuracy
 # study (README "Speed against accuracy", the `tradeoff` section below).
 # Reduced units: lengths in d, masses in m, time in sqrt(d/g), forces in m g. Every key is checked
 # against src/grains/config.schema.yaml; floats carry a dot (1.0e+4) so YAML reads them as numbers.
@@ -39,7 +40,7 @@ sweep:                  # 2 cycles on each of 3 packings: the first cycle compac
   n_per_step: 5         # (its decreasing branch lies below), the second shows the loop (README "Scale")
   cycles: 2
   seeds: [1, 2, 3]
-  P_DEM: [5.5, 5.75, 6.0, 6.25, 6.5, 6.75, 7.0]
+  P_DEM: [5.0, 5.25, 5.5, 5.75, 6.0, 6.25, 6.5, 6.75, 7.0]
 model: {seed: 1, n_pulses: 1000, n_realizations: 20, cycle_realizations: 100}
 acoustics: {P_min: 1.0e+4, P_max: 1.0e+7, n_P: 61}
 stress:

@@ -31,6 +31,8 @@ series:
   intermittent: P100
 sweep:
   n_per_step: 5
+  cycles: 1             # the paper's DEM: one cycle on the rainfall packing (Sec. III.C); at 1,000 grains that
+                        # cycle compacts the pile and the loop appears from the second on (README "Scale")
   P_DEM: [6.0, 7.0, 8.0, 8.5, 9.0, 9.5, 10.0, 10.5, 11.0, 12.0]
 model: {seed: 1, n_pulses: 1000, n_realizations: 20, cycle_realizations: 100}
 acoustics: {P_min: 1.0e+4, P_max: 1.0e+7, n_P: 61}

@@ -22,6 +22,7 @@ def default():
 def test_shipped_configs_validate(path):
     cfg = config.load(path)
     assert cfg["pulses"]["rest"]["hold"] >= 1  # defaults were filled in
+    assert set(cfg["sweep"]["seeds"]) <= set(cfg["packing"]["seeds"]) and cfg["sweep"]["cycles"] >= 1
 
 
 def _refused(cfg, *fragments):
@@ -54,6 +55,9 @@ def test_yaml_float_pitfall_is_refused_as_a_wrong_type():
     (("series", "intermittent"), "nowhere", ["series.intermittent = 'nowhere'", "one of series.cases"]),
     (("sweep", "P_DEM"), [4.0, 3.0], ["sweep.P_DEM", "strictly increasing"]),
     (("pulses", "seed"), 7, ["pulses.seed = 7", "packing.seeds"]),
+    (("sweep", "seeds"), [1, 7], ["sweep.seeds = [1, 7]", "each one of packing.seeds = [1, 2, 3]"]),
+    (("sweep", "seeds"), [1, 1], ["sweep.seeds = [1, 1]", "non-unique"]),
+    (("sweep", "cycles"), 0, ["sweep.cycles = 0", "minimum of 1"]),
 ])
 def test_impossible_values_are_refused_with_path_value_and_range(keys, value, fragments):
     cfg = default()

@@ -20,12 +20,12 @@ def load(name: str) -> dict:
 
 
 def test_grain_step_ceilings_in_closed_form():
-    cfg = load("config.yaml")  # 1,000 grains, dt 5e-4, T_on 2, rest.max_time 60, 20 pulses, 7 sweep steps
+    cfg = load("config.yaml")  # 1,000 grains, dt 5e-4, T_on 2, rest.max_time 60, 20 pulses, 9 sweep steps
     per_pulse = 1000 * (2.0 + 60.0) / 5e-4
     assert resources.grain_steps(cfg, "single") == pytest.approx(per_pulse, rel=1e-12)
     assert resources.grain_steps(cfg, "series") == pytest.approx(20 * per_pulse, rel=1e-12)
-    # 7 amplitudes up, 6 back down, 5 pulses each, 2 cycles
-    assert resources.pulses_per_job(cfg, "sweep") == 5 * (2 * 7 - 1) * 2
+    # 9 amplitudes up, 8 back down, 5 pulses each, 2 cycles
+    assert resources.pulses_per_job(cfg, "sweep") == 5 * (2 * 9 - 1) * 2
     assert resources.grain_steps(cfg, "packing") == pytest.approx(1000 * 2 * 200.0 / 5e-4, rel=1e-12)
 
 

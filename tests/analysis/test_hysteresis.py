@@ -59,17 +59,22 @@ def test_a_reversed_loop_has_negative_area_and_a_flat_one_none():
 
 def test_packings_are_pooled_pulse_by_pulse_and_kept_apart_per_seed():
     """Two packings, N = 2: phi per step is the mean over 4 pulses, sd over the 4 pulses' V / V_max,
-    binomial error sqrt(phi (1 - phi) / 4); a branch that never crosses gives NaN."""
+    binomial error sqrt(phi (1 - phi) / 4); A_phi is 1.0 for a (as above) and 0 for b (unjammed at the
+    top step only), so its standard error between packings is sd([1, 0]) / sqrt(2) = 0.5; one packing
+    has no spread (NaN), nor has a branch that never crosses a P+- (NaN)."""
     a = sweep([0, 0, 1, 1, 1, 1, 0], [0, 0, 1, 1, 1, 1, 0])
-    b = sweep([0, 0, 0, 1, 1, 0, 0], [0, 0, 0, 2, 2, 0, 0])
+    b = sweep([0, 0, 0, 1, 0, 0, 0], [0, 0, 0, 2, 0, 0, 0])
     loop = hysteresis.loop({2: b, 1: a})
     assert loop.seed.values.tolist() == [1, 2]
-    np.testing.assert_allclose(loop.phi_step.values, [0, 0, 0.5, 1, 1, 0.5, 0])
+    np.testing.assert_allclose(loop.phi_step.values, [0, 0, 0.5, 1, 0.5, 0.5, 0])
     np.testing.assert_allclose(loop.phi_step_err.values, np.sqrt(loop.phi_step * (1 - loop.phi_step) / 4))
-    np.testing.assert_allclose(loop.V_norm_seed.sel(seed=2).values, [0, 0, 0, 1, 1, 0, 0])
+    np.testing.assert_allclose(loop.V_norm_seed.sel(seed=2).values, [0, 0, 0, 1, 0, 0, 0])
     np.testing.assert_allclose(loop.V_norm_sd.values[2], 0.5)  # V / V_max = 1, 1, 0, 0
+    np.testing.assert_allclose(loop.area_phi_seed.values, [1.0, 0.0])
+    assert float(loop.area_phi_sem) == pytest.approx(0.5, rel=1e-12)
     never = hysteresis.loop({1: sweep([0] * 7, [1] * 7)})
     assert np.isnan(float(never.P_plus)) and np.isnan(float(never.P_minus))
+    assert np.isnan(float(never.area_phi_sem))
 
 
 def test_sweeps_of_other_steps_are_refused():

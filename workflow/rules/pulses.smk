@@ -61,6 +61,8 @@ rule run_amplitude_sweep:
         "results/logs/run_amplitude_sweep/seed{seed}.log",
     benchmark:
         "results/benchmarks/run_amplitude_sweep/seed{seed}.tsv"
+    # the longest jobs of the DAG (two cycles of 85 pulses by default): started first, none is left alone at the end
+    priority: 1
     threads: config["execution"]["dem_threads"]
     resources:
         mem_mb=dem_job("sweep")["mem_mb"],

@@ -47,6 +47,12 @@ def loop_area(P_step: np.ndarray, branch: np.ndarray, values: np.ndarray) -> flo
     return float(np.sum(0.5 * (diff[1:] + diff[:-1]) * np.diff(P)))
 
 
+def standard_error(values: np.ndarray) -> float:
+    """sd / sqrt(n) of per-packing values (sample sd, n - 1); NaN for a single packing."""
+    values = np.asarray(values, float)
+    return float(values.std(ddof=1) / np.sqrt(values.size)) if values.size > 1 else float("nan")
+
+
 def _step_table(sweep: xr.Dataset) -> tuple[np.ndarray, np.ndarray]:
     """Last cycle of one sweep: (V / V_max per pulse, unjammed per pulse), shaped (step, N)."""
     cycle = last_cycle(sweep)
@@ -61,7 +67,8 @@ def loop(sweeps: dict, level: float = 0.5) -> xr.Dataset:
 
     All sweeps must have run the same steps (P_DEM, branch, N). Returns per step the pooled mean and
     sd of V / V_max and phi over the packings' pulses, each packing's mean, and the loop measures
-    (P+, P-, their difference, A_phi, A_V), pooled and per packing.
+    (P+, P-, their difference, A_phi, A_V), pooled and per packing, with the standard error of the
+    areas between packings (the realization spread, which the pooled values hide).
     """
     if not sweeps:
         raise ConfigError("hysteresis: no sweep given")
@@ -83,6 +90,8 @@ def loop(sweeps: dict, level: float = 0.5) -> xr.Dataset:
     V_mean = V.mean(axis=1)
     P_plus, P_minus = thresholds(P, branch, phi, level)
     per_seed = np.array([thresholds(P, branch, p, level) for p in phi_seed])
+    area_phi_seed = np.array([loop_area(P, branch, p) for p in phi_seed])
+    area_V_seed = np.array([loop_area(P, branch, v) for v in V_seed])
     s, d = ("seed",), ("step",)
     norm = "V / V_max (V_max: the largest V of the packing's last cycle)"
     data_vars = {
@@ -99,8 +108,10 @@ def loop(sweeps: dict, level: float = 0.5) -> xr.Dataset:
         "area_V": ((), loop_area(P, branch, V_mean), plain("int (V_down - V_up) / V_max dP_DEM")),
         "P_plus_seed": (s, per_seed[:, 0], plain("P+ per packing")),
         "P_minus_seed": (s, per_seed[:, 1], plain("P- per packing")),
-        "area_phi_seed": (s, [loop_area(P, branch, p) for p in phi_seed], plain("A_phi per packing")),
-        "area_V_seed": (s, [loop_area(P, branch, v) for v in V_seed], plain("A_V per packing")),
+        "area_phi_sem": ((), standard_error(area_phi_seed), plain("standard error of A_phi between packings")),
+        "area_V_sem": ((), standard_error(area_V_seed), plain("standard error of A_V between packings")),
+        "area_phi_seed": (s, area_phi_seed, plain("A_phi per packing")),
+        "area_V_seed": (s, area_V_seed, plain("A_V per packing")),
     }
     coords = {
         "step": ("step", np.arange(P.size), plain("amplitude step of the measured cycle")),

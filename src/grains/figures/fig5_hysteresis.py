@@ -46,11 +46,17 @@ def draw_cycle(ax, loop):
 
 
 def _loop_text(loop) -> str:
-    """P+ and P- (phi = 1/2 on each branch) and the signed loop area of phi."""
+    """P+ and P- (phi = 1/2 on each branch) and the signed loop areas, +- their standard error
+    between packings when there are several."""
     def fmt(value):
         return f"{value:.2f}" if np.isfinite(value) else "none"
+
+    def area(name):
+        sem = float(loop[f"{name}_sem"])
+        return f"{float(loop[name]):.2f}" + (f" $\\pm$ {sem:.2f}" if np.isfinite(sem) else "")
     return (f"$\\phi = 1/2$: $P^+$ = {fmt(float(loop.P_plus))}, $P^-$ = {fmt(float(loop.P_minus))}\n"
-            f"$\\int(\\phi_\\downarrow - \\phi_\\uparrow)\\,dP_{{DEM}}$ = {float(loop.area_phi):.2f}")
+            f"$\\int(\\phi_\\downarrow - \\phi_\\uparrow)\\,dP_{{DEM}}$ = {area('area_phi')}\n"
+            f"$\\int(V_\\downarrow - V_\\uparrow)/V_{{max}}\\,dP_{{DEM}}$ = {area('area_V')}")
 
 
 def build(loop):
