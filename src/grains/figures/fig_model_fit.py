@@ -53,7 +53,8 @@ def draw_cycle(ax, fit):
             line[top] = True  # the decreasing branch starts at the top step
         color = style.UNJAMMED if flag else style.JAMMED
         m, s = fit.phi_step_model.values[line], fit.phi_step_model_sd.values[line]
-        ax.fill_between(P[line], m - s, m + s, color=color, alpha=0.15, linewidth=0)
+        ax.fill_between(P[line], np.clip(m - s, 0.0, 1.0), np.clip(m + s, 0.0, 1.0), color=color, alpha=0.15,
+                        linewidth=0)  # a fraction: the sd band is clipped to [0, 1]
         ax.plot(P[line], m, color=color, linewidth=0.8)
         ax.plot(P[on], fit.phi_step_dem.values[on], marker=marker, markersize=4, mfc="none", color=color,
                 linestyle="none", label=f"DEM, {text}")
@@ -61,8 +62,9 @@ def draw_cycle(ax, fit):
     ax.plot([], [], color="k", linewidth=0.8, label="fitted model")
     ax.plot([], [], marker="^", markersize=2.5, color="0.55", linestyle="none", label="DEM $V / V_{max}$")
     ax.set_ylim(-0.05, 1.1)
-    ax.legend(frameon=False, loc="lower right", fontsize=6, title=f"N = {int(fit.N)} pulses per step",
-              title_fontsize=6)
+    packings = int(fit.n_sweeps) if "n_sweeps" in fit.coords else 1
+    ax.legend(frameon=False, loc="upper left", bbox_to_anchor=(0.0, 0.9), fontsize=6, title_fontsize=6,
+              title=f"N = {int(fit.N)} pulses per step, {packings} packing{'s' if packings > 1 else ''}")
     return style.label(ax, x="$P_{DEM}$", y="unjamming fraction per step")
 
 
