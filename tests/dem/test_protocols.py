@@ -74,3 +74,19 @@ def test_killed_series_resumes_bit_identical(packing, tmp_path):
         a.attrs.pop("cost", None), b.attrs.pop("cost", None)  # wall and CPU seconds differ by nature
         xr.testing.assert_identical(a, b)
     assert not ck.exists()
+
+
+def test_two_cycles_equal_two_chained_one_cycle_sweeps(packing):
+    """A sweep of two cycles is the one-cycle sweep run twice, the second from the first's last state,
+    bit for bit (V, n_moved and unjammed of every pulse; no tolerance: a reloaded state continues
+    bit-identically); its steps carry cycle 0 then 1, and V_max is the second cycle's. The sweep's
+    seeds name files only and do not reach the protocol."""
+    sweep = {"P_DEM": [1.0, 3.0], "n_per_step": 1}
+    both, _, _ = protocols.sweep_stage(packing, DEM, PULSES, {**sweep, "cycles": 2, "seeds": [3]})
+    first, _, last = protocols.sweep_stage(packing, DEM, PULSES, sweep)
+    second, _, _ = protocols.sweep_stage(last, DEM, PULSES, sweep)
+    for name in ("V", "n_moved", "unjammed"):
+        np.testing.assert_array_equal(both[name].values, np.concatenate([first[name].values, second[name].values]))
+    assert both.cycle.values.tolist() == [0, 0, 0, 1, 1, 1] and both.branch.values.tolist() == [1, 1, 0] * 2
+    np.testing.assert_array_equal(both.V_norm_mean.values[3:], second.V_norm_mean.values)
+    assert "seeds" not in both.attrs["params"]
