@@ -64,6 +64,16 @@ def test_turning_a_knob_leaves_the_config_untouched():
     assert DEFAULT == before
 
 
+def test_the_main_workflow_s_packing_seeds_are_not_part_of_any_setting():
+    """Seeds name the main workflow's files: another packing there leaves every setting (the study's
+    rerun params) as it was."""
+    more = copy.deepcopy(DEFAULT)
+    more["packing"]["seeds"] = [1, 2, 3, 4, 5]
+    for name in knobs.settings(DEFAULT["tradeoff"]):
+        assert "seeds" not in setting_config(DEFAULT, name)["packing"]
+        assert setting_config(more, name) == setting_config(DEFAULT, name), name
+
+
 def test_seed_knob_changes_only_the_rainfall_seed():
     assert setting_config(DEFAULT, "seed0") == setting_config(DEFAULT, knobs.BASE)
     assert knobs.packing_seed("seed0", DEFAULT["tradeoff"]) == 2

@@ -20,12 +20,16 @@ from grains.tradeoff import knobs
 
 
 def setting_config(config: dict, setting: str) -> dict:
-    """The {dem, packing, pulses} sections of one setting of the study."""
+    """The {dem, packing, pulses} sections of one setting of the study, the packing section without
+    its ``seeds`` (they name the main workflow's packings; a setting's seed is knobs.packing_seed), so
+    that adding a packing to the main workflow reruns none of the study."""
     tradeoff = config["tradeoff"]
     knob, value = knobs.settings(tradeoff)[setting]
     if setting == knobs.BASE:
-        return {key: config[key] for key in ("dem", "packing", "pulses")}
-    return knobs.turned(config, knob, value, tradeoff["open_dt_fraction"])
+        sections = {key: config[key] for key in ("dem", "packing", "pulses")}
+    else:
+        sections = knobs.turned(config, knob, value, tradeoff["open_dt_fraction"])
+    return {**sections, "packing": {k: v for k, v in sections["packing"].items() if k != "seeds"}}
 
 
 def label(config: dict, setting: str) -> dict:
