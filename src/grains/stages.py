@@ -7,6 +7,8 @@ so every stage runs with or without Snakemake.
 from __future__ import annotations
 
 import logging
+import re
+from pathlib import Path
 
 import numpy as np
 import xarray as xr
@@ -105,9 +107,6 @@ def force_field(dem: dict, cell: float = 0.1) -> xr.Dataset:
 def hysteresis(sweep_files) -> xr.Dataset:
     """Stage 4: the measured cycle of the sweeps, pooled over their packings (Fig. 5); the seed of
     each sweep is read from its file name, ``seed<k>_summary.nc``."""
-    import re
-    from pathlib import Path
-
     from grains.analysis import hysteresis as loop
 
     sweeps = {}

@@ -11,20 +11,11 @@ from grains.figures import style
 BRANCHES = ((1, "^", "increasing $P_{DEM}$"), (0, "v", "decreasing $P_{DEM}$"))
 
 
-def _branch_lines(branch):
-    """Masks of the steps each branch's line joins: the decreasing line starts at the top step."""
-    up = branch == 1
-    top = int(np.flatnonzero(up)[-1])
-    down = ~up
-    down[top] = True
-    return {1: up, 0: down}
-
-
 def draw_cycle(ax, loop):
     """Mean V / V_max per step against P_DEM, up triangles going up, down triangles coming down, error
     bars the sd over the pulses; each packing's branches as thin lines when there are several."""
     P, V, sd, branch = (loop[k].values for k in ("P_DEM_step", "V_norm_mean", "V_norm_sd", "branch"))
-    lines = _branch_lines(branch)
+    lines = style.branch_lines(branch)
     n_seeds = loop.sizes["seed"]
     for flag, marker, text in BRANCHES:
         color = style.UNJAMMED if flag else style.JAMMED

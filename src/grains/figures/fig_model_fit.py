@@ -44,13 +44,10 @@ def draw_cycle(ax, fit):
     """Per-step phi of the DEM sweep (triangles, up / down) and of the fitted model (lines, sd band);
     gray: the DEM's V / V_max per step."""
     P, branch = fit.P_DEM_step.values, fit.branch.values
-    up = branch == 1
-    top = int(np.nonzero(up)[0][-1])
+    lines = style.branch_lines(branch)
     for flag, marker, text in BRANCHES:
         on = branch == flag
-        line = on.copy()
-        if not flag:
-            line[top] = True  # the decreasing branch starts at the top step
+        line = lines[flag]
         color = style.UNJAMMED if flag else style.JAMMED
         m, s = fit.phi_step_model.values[line], fit.phi_step_model_sd.values[line]
         ax.fill_between(P[line], np.clip(m - s, 0.0, 1.0), np.clip(m + s, 0.0, 1.0), color=color, alpha=0.15,

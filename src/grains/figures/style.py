@@ -11,6 +11,7 @@ import os
 from pathlib import Path
 
 import matplotlib
+import numpy as np
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -66,6 +67,15 @@ def _text(quantity) -> str:
     name = attrs.get("long_name", quantity.name or "")
     unit = attrs.get("reduced_units") or attrs.get("units", "1")
     return name if unit in ("1", "") else f"{name} [{unit}]"
+
+
+def branch_lines(branch) -> dict:
+    """Masks of the steps each branch's line of a sweep joins, {1: increasing, 0: decreasing}: the
+    decreasing line starts at the top step (the last of the increasing branch), which closes the loop."""
+    up = np.asarray(branch) == 1
+    down = ~up
+    down[np.flatnonzero(up)[-1]] = True
+    return {1: up, 0: down}
 
 
 def label(ax, x=None, y=None):
