@@ -66,7 +66,8 @@ def _moving_packing(settled, F=40.0):
 
 
 def _assert_same_state(a: GrainState, b: GrainState):
-    for name in ("x", "v", "w", "f", "torque", "contact_i", "contact_j", "contact_xi", "wall_xi"):
+    for name in ("x", "v", "w", "f", "torque", "contact_i", "contact_j", "contact_xi", "contact_force",
+                 "wall_xi", "wall_force"):
         np.testing.assert_array_equal(getattr(a, name), getattr(b, name), err_msg=name)
     assert a.t == b.t and a.step == b.step
 
@@ -81,13 +82,16 @@ def test_same_input_gives_bit_identical_runs(settled):
 
 
 def test_one_and_two_threads_agree_bit_for_bit(settled):
-    """The force on each grain is summed in one fixed order (body, walls, partners above, partners
-    below) whatever the threads, so the tolerance is zero rather than rounding."""
+    """The force on each grain is summed in one fixed order (body, walls, partners below, partners
+    above) whatever the threads: one thread adds each pair to both grains as it is computed, two
+    store the pairs and sum them per grain. So the tolerance is zero rather than rounding, across
+    neighbour-list rebuilds too."""
     a = _moving_packing(settled)
     b = Simulation(settled.params, settled.state(), threads=2)
     b.F = a.F
     a.advance(2000)
     b.advance(2000)
+    assert a.cost["rebuilds"] > 0
     _assert_same_state(a.state(), b.state())
 
 

@@ -1,12 +1,19 @@
 """Force kernels: every contact force and body force on every grain, summed in a fixed order.
 
-Two passes per step. ``pair_forces`` runs the contact law once on every touching pair (i, j > i)
-of the half list, in batches the compiler vectorizes, and stores in the pair's slot the force on
-i and the torques on i and on j. ``body_and_walls`` and ``add_pairs`` then sum, for one grain, its
-body forces, walls 0-5, the pairs in which it is the first member (partners above, increasing j)
-and those in which it is the second (partners below, increasing i). Every grain's sum therefore
-has one order (body, walls, partners above, partners below), and every contact one result
-(batches hold whole contacts), whatever the thread count and the rebuild history.
+``body_and_walls`` gives a grain's body forces and walls 0-5, before any pair. The contact law
+then runs once on every touching pair (i, j > i) of the half list, in batches the compiler
+vectorizes, and its results reach the grains in one of two ways:
+
+- on several threads, ``pair_forces`` stores in the pair's slot the force on i and the torques on
+  i and on j, and ``add_pairs`` sums them per grain: the pairs in which it is the second member
+  (partners below, increasing i), then those in which it is the first (partners above,
+  increasing j);
+- on one thread, ``pair_forces_added`` adds each pair's results to both grains at once, pair
+  after pair in increasing order, which is the same order per grain.
+
+Every grain's sum therefore has one order (body, walls, partners below, partners above), and
+every contact one result (batches hold whole contacts), whatever the thread count and the rebuild
+history: 1 and 2 threads give the same numbers bit for bit.
 """
 
 import math
@@ -44,58 +51,138 @@ def at(row, c):
 
 
 @njit(**INLINE)
-def _release(p, xi, pf, pti, ptj):
-    """Forget the spring of pair p and zero its stored force and torques (it stopped touching)."""
+def _release(p, xi, pf, pti, ptj, scatter):
+    """Forget the spring of pair p and zero its stored force, and its stored torques unless they
+    are scattered (it stopped touching)."""
     for a in range(3):
         xi[p, a] = 0.0
         pf[p, a] = 0.0
-        pti[p, a] = 0.0
-        ptj[p, a] = 0.0
+        if not scatter:
+            pti[p, a] = 0.0
+            ptj[p, a] = 0.0
+
+
+@njit(**INLINE)
+def _block_pairs(lo, hi, batch, x, v, w, r, first, partner, reach, eta_pair, xi, touch, pf, pti, ptj, f, tq,
+                 contact, status, dt, k_n, k_t, damping_t, mu, max_overlap, scatter):
+    """The contact law on the touching pairs among listed pairs lo..hi-1, in increasing order.
+
+    A first sweep marks the pairs whose surfaces overlap (touch), releases those that stopped
+    touching, and lists the touching ones in ``contact[lo:]`` without a branch per pair; then,
+    CHUNK contacts at a time, their inputs are copied into ``batch``, the contact law runs on the
+    batch (``contact_batch``) and its results are copied out: the spring (xi) and the force on i
+    (pf) to the pair's slot, and either the torques on i (pti) and j (ptj) too (scatter False),
+    or force and torques added at once to f and tq of both grains (scatter True; one thread only).
+    first[p], partner[p]: the pair's grains; reach[p] = r_i + r_j [d]. Flags status[i] on an
+    overlap beyond max_overlap x the smaller radius or coincident centres.
+    """
+    k = lo
+    for p in range(lo, hi):
+        i = first[p]
+        j = partner[p]
+        d0 = x[i, 0] - x[j, 0]
+        d1 = x[i, 1] - x[j, 1]
+        d2 = x[i, 2] - x[j, 2]
+        now = d0 * d0 + d1 * d1 + d2 * d2 < reach[p] * reach[p]
+        if touch[p] > now:
+            _release(p, xi, pf, pti, ptj, scatter)
+        touch[p] = now
+        contact[k] = p
+        k += now
+    for q0 in range(lo, k, CHUNK):
+        count = min(CHUNK, k - q0)
+        for c in range(count):
+            _stage(batch, c, contact[q0 + c], x, v, w, r, first, partner, eta_pair, xi)
+        contact_batch(batch, count, dt, k_n, k_t, damping_t, mu)
+        for c in range(count):
+            p = contact[q0 + c]
+            for a in range(3):
+                xi[p, a] = batch[at(XI0 + a, c)]
+                pf[p, a] = batch[at(F0 + a, c)]
+            if not scatter:
+                for a in range(3):
+                    pti[p, a] = batch[at(TI0 + a, c)]
+                    ptj[p, a] = batch[at(TJ0 + a, c)]
+            _check(batch, c, first[p], status, max_overlap)
+        if scatter:
+            _add_to_grains(batch, count, contact[q0:q0 + count], first, partner, f, tq)
+
+
+@njit(**INLINE)
+def _add_to_grains(batch, count, pairs, first, partner, f, tq):
+    """Add the force and torques of each contact of the batch (pair pairs[c]) to both grains, in
+    order: f_i += F, f_j -= F, tq_i += T_i, tq_j += T_j [m g], [m g d]. The contacts of one first
+    member i are consecutive, and none of them has i as its second member (j > i), so i's sums run
+    in registers from f_i and are stored once: the same additions in the same order as one by one."""
+    i = -1
+    f0 = f1 = f2 = t0 = t1 = t2 = 0.0
+    for c in range(count):
+        p = pairs[c]
+        if first[p] != i:
+            if i >= 0:
+                _store(f, tq, i, f0, f1, f2, t0, t1, t2)
+            i = first[p]
+            f0, f1, f2, t0, t1, t2 = f[i, 0], f[i, 1], f[i, 2], tq[i, 0], tq[i, 1], tq[i, 2]
+        j = partner[p]
+        f0 += batch[at(F0, c)]
+        f1 += batch[at(F1, c)]
+        f2 += batch[at(F2, c)]
+        t0 += batch[at(TI0, c)]
+        t1 += batch[at(TI1, c)]
+        t2 += batch[at(TI2, c)]
+        for a in range(3):
+            f[j, a] -= batch[at(F0 + a, c)]
+            tq[j, a] += batch[at(TJ0 + a, c)]
+    if i >= 0:
+        _store(f, tq, i, f0, f1, f2, t0, t1, t2)
+
+
+@njit(**INLINE)
+def _store(f, tq, i, f0, f1, f2, t0, t1, t2):
+    """f[i] = (f0, f1, f2), tq[i] = (t0, t1, t2)."""
+    f[i, 0] = f0
+    f[i, 1] = f1
+    f[i, 2] = f2
+    tq[i, 0] = t0
+    tq[i, 1] = t1
+    tq[i, 2] = t2
 
 
 @njit(parallel=True, **KERNEL)
 def pair_forces(x, v, w, r, start, first, partner, reach, eta_pair, xi, touch, pf, pti, ptj, contact,
                 status, dt, k_n, k_t, damping_t, mu, max_overlap):
-    """Force on i (pf) and torques on i (pti) and j (ptj) of every touching listed pair.
-
-    Per block of grains, a first sweep marks the pairs whose surfaces overlap (touch), releases
-    those that stopped touching, and lists the touching ones in ``contact`` without a branch per
-    pair; then, CHUNK contacts at a time, their inputs are copied into a batch, the contact law
-    runs on the batch (``contact_batch``) and its results are copied back to the pairs' slots.
-    first[p], partner[p]: the pair's grains; reach[p] = r_i + r_j [d]; xi updated in place.
-    Flags status[i] on an overlap beyond max_overlap x the smaller radius or coincident centres.
-    """
+    """Force on i (pf) and torques on i (pti) and j (ptj) of every touching listed pair, stored in
+    the pair's slot for ``add_pairs``; blocks of BLOCK grains (one contiguous slice of pairs each)
+    are shared out between the threads. xi updated in place."""
     n = start.shape[0] - 1
+    unused = np.empty((0, 3))
     for b in prange((n + BLOCK - 1) // BLOCK):
-        lo = start[b * BLOCK]
-        hi = start[min(n, (b + 1) * BLOCK)]
-        k = lo
-        for p in range(lo, hi):
-            i = first[p]
-            j = partner[p]
-            d0 = x[i, 0] - x[j, 0]
-            d1 = x[i, 1] - x[j, 1]
-            d2 = x[i, 2] - x[j, 2]
-            now = d0 * d0 + d1 * d1 + d2 * d2 < reach[p] * reach[p]
-            if touch[p] > now:
-                _release(p, xi, pf, pti, ptj)
-            touch[p] = now
-            contact[k] = p
-            k += now
         batch = np.empty(ROWS * CHUNK)
-        for q0 in range(lo, k, CHUNK):
-            count = min(CHUNK, k - q0)
-            for c in range(count):
-                _stage(batch, c, contact[q0 + c], x, v, w, r, first, partner, eta_pair, xi)
-            contact_batch(batch, count, dt, k_n, k_t, damping_t, mu)
-            for c in range(count):
-                p = contact[q0 + c]
-                for a in range(3):
-                    xi[p, a] = batch[at(XI0 + a, c)]
-                    pf[p, a] = batch[at(F0 + a, c)]
-                    pti[p, a] = batch[at(TI0 + a, c)]
-                    ptj[p, a] = batch[at(TJ0 + a, c)]
-                _check(batch, c, first[p], status, max_overlap)
+        _block_pairs(start[b * BLOCK], start[min(n, (b + 1) * BLOCK)], batch, x, v, w, r, first, partner,
+                     reach, eta_pair, xi, touch, pf, pti, ptj, unused, unused, contact, status, dt, k_n, k_t,
+                     damping_t, mu, max_overlap, False)
+
+
+@njit(parallel=True, **KERNEL)
+def pair_forces_added(x, v, w, r, start, first, partner, reach, eta_pair, xi, touch, pf, f, tq, contact,
+                      status, dt, k_n, k_t, damping_t, mu, max_overlap):
+    """Every touching listed pair's force and torques added to f [m g] and tq [m g d] of both grains,
+    on one thread, pair after pair in increasing order: each grain receives its partners below
+    (increasing first member), then above (increasing j), the order ``add_pairs`` sums in, so the
+    result is the same bit for bit as pair_forces + add_pairs. pf (force on i) and xi are kept
+    per pair for the saved state and the stresses.
+
+    The loop over blocks is the body of a one-iteration prange: numba then compiles it with its
+    arrays marked as not aliasing each other, which the batches need to run at full speed
+    (measured: 1.6x slower as a plain loop)."""
+    n = start.shape[0] - 1
+    for _ in prange(1):
+        batch = np.empty(ROWS * CHUNK)
+        unused = np.empty((0, 3))
+        for b in range((n + BLOCK - 1) // BLOCK):
+            _block_pairs(start[b * BLOCK], start[min(n, (b + 1) * BLOCK)], batch, x, v, w, r, first,
+                         partner, reach, eta_pair, xi, touch, pf, unused, unused, f, tq, contact, status, dt,
+                         k_n, k_t, damping_t, mu, max_overlap, True)
 
 
 @njit(**INLINE)
@@ -220,16 +307,9 @@ def body_and_walls(i, x, v, w, r, m, status, wxi, wf, wmask, eta_wall, lower, up
 
 @njit(**INLINE)
 def add_pairs(i, start, tstart, tpair, pf, pti, ptj, f0, f1, f2, t0, t1, t2):
-    """Add to the force (f0, f1, f2) and torque (t0, t1, t2) on grain i the stored pairs above i
-    (increasing j), then below i (increasing first member). A pair not touching stores zeros, so
+    """Add to the force (f0, f1, f2) and torque (t0, t1, t2) on grain i the stored pairs below i
+    (increasing first member), then above i (increasing j). A pair not touching stores zeros, so
     every listed pair is added, without a branch."""
-    for p in range(start[i], start[i + 1]):
-        f0 += pf[p, 0]
-        f1 += pf[p, 1]
-        f2 += pf[p, 2]
-        t0 += pti[p, 0]
-        t1 += pti[p, 1]
-        t2 += pti[p, 2]
     for q in range(tstart[i], tstart[i + 1]):
         p = tpair[q]
         f0 -= pf[p, 0]
@@ -238,4 +318,11 @@ def add_pairs(i, start, tstart, tpair, pf, pti, ptj, f0, f1, f2, t0, t1, t2):
         t0 += ptj[p, 0]
         t1 += ptj[p, 1]
         t2 += ptj[p, 2]
+    for p in range(start[i], start[i + 1]):
+        f0 += pf[p, 0]
+        f1 += pf[p, 1]
+        f2 += pf[p, 2]
+        t0 += pti[p, 0]
+        t1 += pti[p, 1]
+        t2 += pti[p, 2]
     return f0, f1, f2, t0, t1, t2

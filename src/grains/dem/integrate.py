@@ -2,8 +2,9 @@
 
 One step (dt [sqrt(d/g)]):
     v += dt/2 f/m,  w += dt/2 tq/I,  x += dt v        (drift; checks NaN, box, list validity)
-    pair forces(x, v_half, w_half)                    (grains.dem.forces, once per touching pair)
-    f, tq = sums per grain;  v += dt/2 f/m,  w += dt/2 tq/I   (body, walls, pairs; kick)
+    f, tq = body and wall forces(x, v_half, w_half)   (same pass, per grain)
+    f, tq += pair forces(x, v_half, w_half)           (grains.dem.forces, once per touching pair)
+    v += dt/2 f/m,  w += dt/2 tq/I                    (kick)
 
 The compiled loop returns to Python only when the neighbour list must be rebuilt, when a guard
 trips, or when the requested steps are done; the driver rebuilds, explains errors, counts costs.
@@ -37,9 +38,12 @@ FAILED_DRIFT = 3    # a guard tripped in the drift of the step after the last co
 
 
 @njit(parallel=True, **KERNEL)
-def drift(x, v, w, f, tq, inv_m, inv_I, x_ref, status, lower, upper, dt):
-    """First half kick and drift; returns the largest squared displacement since the list was
-    built [d^2] and the number of grains flagged (not finite, or centre outside the box)."""
+def drift(x, v, w, r, m, f, tq, inv_m, inv_I, x_ref, status, wxi, wf, wmask, eta_wall, lower, upper,
+          dt, k_n, k_t, damping_t, mu, gravity, F, sx, sy, sz, max_overlap):
+    """First half kick and drift, then the forces that need no neighbour list (body forces and
+    walls, grains.dem.forces.body_and_walls) into f, tq; returns the largest squared displacement
+    since the list was built [d^2] and the number of grains flagged (not finite, or centre outside
+    the box). A wall overlap beyond the guard flags status but is counted by ``kick``."""
     n = x.shape[0]
     h = 0.5 * dt
     max_disp2 = 0.0
@@ -61,31 +65,38 @@ def drift(x, v, w, f, tq, inv_m, inv_I, x_ref, status, lower, upper, dt):
         if flag != 0:
             status[i] = flag
             bad += 1
+        else:
+            f0, f1, f2, t0, t1, t2 = _forces.body_and_walls(
+                i, x, v, w, r, m, status, wxi, wf, wmask, eta_wall, lower, upper, dt, k_n, k_t, damping_t,
+                mu, gravity, F, sx, sy, sz, max_overlap)
+            f[i, 0] = f0
+            f[i, 1] = f1
+            f[i, 2] = f2
+            tq[i, 0] = t0
+            tq[i, 1] = t1
+            tq[i, 2] = t2
         max_disp2 = max(max_disp2, disp2)
     return max_disp2, bad
 
 
 @njit(parallel=True, **KERNEL)
-def force_and_kick(x, v, w, r, m, f, tq, inv_m, inv_I, status, start, tstart, tpair, pf, pti, ptj,
-                   wxi, wf, wmask, eta_wall, lower, upper, dt, k_n, k_t, damping_t, mu, gravity,
-                   F, sx, sy, sz, max_overlap):
-    """Total force and torque on each grain (body, walls, stored pairs: grains.dem.forces), then the
-    second half kick; returns the number of grains flagged by the force kernels."""
+def kick(v, w, f, tq, inv_m, inv_I, status, start, tstart, tpair, pf, pti, ptj, dt, stored):
+    """Second half kick; first, if the pair forces were stored (``stored``, several threads), add
+    them to the body and wall forces in f, tq (grains.dem.forces.add_pairs). Returns the number of
+    grains flagged by the force kernels."""
     n = v.shape[0]
     h = 0.5 * dt
     bad = 0
     for g in prange(n):
-        f0, f1, f2, t0, t1, t2 = _forces.body_and_walls(
-            g, x, v, w, r, m, status, wxi, wf, wmask, eta_wall, lower, upper, dt, k_n, k_t, damping_t, mu,
-            gravity, F, sx, sy, sz, max_overlap)
-        f0, f1, f2, t0, t1, t2 = _forces.add_pairs(g, start, tstart, tpair, pf, pti, ptj,
-                                                   f0, f1, f2, t0, t1, t2)
-        f[g, 0] = f0
-        f[g, 1] = f1
-        f[g, 2] = f2
-        tq[g, 0] = t0
-        tq[g, 1] = t1
-        tq[g, 2] = t2
+        if stored:
+            f0, f1, f2, t0, t1, t2 = _forces.add_pairs(g, start, tstart, tpair, pf, pti, ptj, f[g, 0],
+                                                       f[g, 1], f[g, 2], tq[g, 0], tq[g, 1], tq[g, 2])
+            f[g, 0] = f0
+            f[g, 1] = f1
+            f[g, 2] = f2
+            tq[g, 0] = t0
+            tq[g, 1] = t1
+            tq[g, 2] = t2
         for a in range(3):
             v[g, a] += h * f[g, a] * inv_m[g]
             w[g, a] += h * tq[g, a] * inv_I[g]
@@ -95,27 +106,34 @@ def force_and_kick(x, v, w, r, m, f, tq, inv_m, inv_I, status, start, tstart, tp
 
 
 @njit(**KERNEL)
-def run_steps(n_steps, resume, x, v, w, r, m, inv_m, inv_I, f, tq, x_ref, status,
+def run_steps(n_steps, resume, threads, x, v, w, r, m, inv_m, inv_I, f, tq, x_ref, status,
               start, first, partner, reach, xi, touch, eta_pair, pf, pti, ptj, contact, tstart, tpair,
               wxi, wf, wmask, eta_wall, lower, upper, dt, half_skin2,
               k_n, k_t, damping_t, mu, gravity, F, sx, sy, sz, max_overlap):
-    """Advance up to n_steps; returns (DONE | REBUILD | FAILED, steps completed).
+    """Advance up to n_steps; returns (DONE | REBUILD | FAILED | FAILED_DRIFT, steps completed).
 
-    REBUILD leaves the current step drifted but without forces: call again with resume=True after
-    rebuilding the list. resume=True skips the drift of the first step.
+    REBUILD leaves the current step drifted, with its body and wall forces, but without pair
+    forces: call again with resume=True after rebuilding the list. resume=True skips the drift of
+    the first step. On one thread the pair forces are added to the grains as they are computed;
+    on several they are stored per pair, then summed per grain (same numbers, grains.dem.forces).
     """
+    stored = threads > 1
     for s in range(n_steps):
         if not (resume and s == 0):
-            max_disp2, bad = drift(x, v, w, f, tq, inv_m, inv_I, x_ref, status, lower, upper, dt)
+            max_disp2, bad = drift(x, v, w, r, m, f, tq, inv_m, inv_I, x_ref, status, wxi, wf, wmask,
+                                   eta_wall, lower, upper, dt, k_n, k_t, damping_t, mu, gravity, F, sx, sy,
+                                   sz, max_overlap)
             if bad > 0:
                 return FAILED_DRIFT, s
             if max_disp2 > half_skin2:
                 return REBUILD, s
-        _forces.pair_forces(x, v, w, r, start, first, partner, reach, eta_pair, xi, touch, pf, pti, ptj,
-                            contact, status, dt, k_n, k_t, damping_t, mu, max_overlap)
-        bad = force_and_kick(x, v, w, r, m, f, tq, inv_m, inv_I, status, start, tstart, tpair, pf,
-                             pti, ptj, wxi, wf, wmask, eta_wall, lower, upper, dt, k_n, k_t,
-                             damping_t, mu, gravity, F, sx, sy, sz, max_overlap)
+        if stored:
+            _forces.pair_forces(x, v, w, r, start, first, partner, reach, eta_pair, xi, touch, pf, pti, ptj,
+                                contact, status, dt, k_n, k_t, damping_t, mu, max_overlap)
+        else:
+            _forces.pair_forces_added(x, v, w, r, start, first, partner, reach, eta_pair, xi, touch, pf, f,
+                                      tq, contact, status, dt, k_n, k_t, damping_t, mu, max_overlap)
+        bad = kick(v, w, f, tq, inv_m, inv_I, status, start, tstart, tpair, pf, pti, ptj, dt, stored)
         if bad > 0:
             return FAILED, s + 1
     return DONE, n_steps
@@ -275,7 +293,7 @@ class Simulation:
         done, resume = 0, False
         while done < n_steps:
             code, steps = run_steps(
-                n_steps - done, resume, self.x, self.v, self.w, self.r, self.m, self.inv_m, self.inv_I,
+                n_steps - done, resume, self.threads, self.x, self.v, self.w, self.r, self.m, self.inv_m, self.inv_I,
                 self.f, self.tq, self.x_ref, self.status, self.start, self.first, self.partner, self.reach,
                 self.xi, self.touch, self.eta_pair, self.pf, self.pti, self.ptj, self.contact, self.tstart,
                 self.tpair, self.wxi, self.wf, self.wmask,
