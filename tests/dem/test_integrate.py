@@ -124,3 +124,34 @@ def test_a_loaded_state_reports_its_saved_forces_before_any_step(settled, tmp_pa
     _assert_same_state(saved, loaded.state())
     np.testing.assert_array_equal(saved.contact_force, loaded.state().contact_force)
     np.testing.assert_array_equal(saved.wall_force, loaded.state().wall_force)
+
+
+def _renumbered(state: GrainState, order) -> GrainState:
+    """The same packing with grain order[k] renamed k; a contact whose first grain would come second
+    is turned round (its spring and force change sign)."""
+    new = np.empty_like(order)
+    new[order] = np.arange(len(order))
+    ci, cj = new[state.contact_i], new[state.contact_j]
+    turn = np.where(ci > cj, -1.0, 1.0)[:, None]
+    return GrainState(
+        x=state.x[order], v=state.v[order], w=state.w[order], f=state.f[order], torque=state.torque[order],
+        radius=state.radius[order], t=state.t, step=state.step,
+        contact_i=np.minimum(ci, cj), contact_j=np.maximum(ci, cj),
+        contact_xi=turn * state.contact_xi, contact_force=turn * state.contact_force,
+        wall_xi=state.wall_xi[order], wall_force=state.wall_force[order])
+
+
+def test_two_threads_agree_bit_for_bit_when_most_pairs_cross_their_ranges(settled):
+    """With the grains numbered at random, most pairs join the two threads' ranges of grains, so
+    their forces go through the stored crossing stage instead of being added at once; 1 and 2
+    threads still give the same bits (tolerance zero)."""
+    state = _renumbered(settled.state(), np.random.default_rng(5).permutation(settled.n))
+    one = Simulation(settled.params, state, threads=1)
+    two = Simulation(settled.params, state, threads=2)
+    crossing = np.sum(two.start[1:] - two.cross) / len(two.partner)
+    assert crossing > 0.3
+    for sim in (one, two):
+        sim.F = 40.0
+        sim.advance(2000)
+    assert one.cost["rebuilds"] > 0
+    _assert_same_state(one.state(), two.state())

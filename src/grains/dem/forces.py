@@ -2,14 +2,14 @@
 
 ``body_and_walls`` gives a grain's body forces and walls 0-5, before any pair. The contact law
 then runs once on every touching pair (i, j > i) of the half list, in batches the compiler
-vectorizes, and its results reach the grains in one of two ways:
+vectorizes, and adds its results to both grains at once, pair after pair in increasing order, so
+that each grain receives its partners below (increasing i), then above (increasing j).
 
-- on several threads, ``pair_forces`` stores in the pair's slot the force on i and the torques on
-  i and on j, and ``add_pairs`` sums them per grain: the pairs in which it is the second member
-  (partners below, increasing i), then those in which it is the first (partners above,
-  increasing j);
-- on one thread, ``pair_forces_added`` adds each pair's results to both grains at once, pair
-  after pair in increasing order, which is the same order per grain.
+On several threads each owns a contiguous range of grains (about equal numbers of pairs) and
+adds to its own grains only. The pairs crossing to a later range (5 % of the pairs of the paper's
+packing on 2 threads) are computed first and stored (``crossing_forces``); then each thread adds the crossing pairs its grains receive, runs
+its other pairs, and adds its own crossing pairs last (``pair_forces``): the same additions in the
+same order as on one thread.
 
 Every grain's sum therefore has one order (body, walls, partners below, partners above), and
 every contact one result (batches hold whole contacts), whatever the thread count and the rebuild
@@ -33,7 +33,7 @@ OUTSIDE_BOX = 2
 OVERLAP = 3
 COINCIDENT = 4
 
-BLOCK = 64      # grains per work item of pair_forces: a block's pairs are one contiguous slice
+BLOCK = 64      # grains per batch sweep of the pair kernels
 
 
 # A batch of the contact law: row k of contact c at k * CHUNK + c, so that every row is a
@@ -51,41 +51,41 @@ def at(row, c):
 
 
 @njit(**INLINE)
-def _release(p, xi, pf, pti, ptj, scatter):
-    """Forget the spring of pair p and zero its stored force, and its stored torques unless they
-    are scattered (it stopped touching)."""
+def _release(p, xi, pf, pti, ptj):
+    """Forget the spring of pair p and zero its stored force and torques (it stopped touching)."""
     for a in range(3):
         xi[p, a] = 0.0
         pf[p, a] = 0.0
-        if not scatter:
-            pti[p, a] = 0.0
-            ptj[p, a] = 0.0
+        pti[p, a] = 0.0
+        ptj[p, a] = 0.0
 
 
 @njit(**INLINE)
-def _block_pairs(lo, hi, batch, x, v, w, r, first, partner, reach, eta_pair, xi, touch, pf, pti, ptj, f, tq,
-                 contact, status, dt, k_n, k_t, damping_t, mu, max_overlap, scatter):
-    """The contact law on the touching pairs among listed pairs lo..hi-1, in increasing order.
+def _block_pairs(lo, hi, m1, batch, x, v, w, r, first, partner, reach, eta_pair, xi, touch, pf, pti, ptj,
+                 f, tq, contact, status, dt, k_n, k_t, damping_t, mu, max_overlap, added):
+    """The contact law on the touching pairs among listed pairs lo..hi-1, in increasing order: those
+    whose second grain lies below m1 (added True), or the crossing ones, from m1 on (added False).
 
     A first sweep marks the pairs whose surfaces overlap (touch), releases those that stopped
-    touching, and lists the touching ones in ``contact[lo:]`` without a branch per pair; then,
-    CHUNK contacts at a time, their inputs are copied into ``batch``, the contact law runs on the
-    batch (``contact_batch``) and its results are copied out: the spring (xi) and the force on i
-    (pf) to the pair's slot, and either the torques on i (pti) and j (ptj) too (scatter False),
-    or force and torques added at once to f and tq of both grains (scatter True; one thread only).
-    first[p], partner[p]: the pair's grains; reach[p] = r_i + r_j [d]. Flags status[i] on an
-    overlap beyond max_overlap x the smaller radius or coincident centres.
+    touching, and lists the touching ones in ``contact[lo:]`` without a branch per pair; then, CHUNK contacts at a time, their inputs are copied into ``batch``, the contact law
+    runs on the batch (``contact_batch``) and its results are copied out: the spring (xi) and the
+    force on i (pf) to the pair's slot, and then either the torques on i (pti) and j (ptj) to the
+    slot too (added False), or force and torques added at once to f and tq of both grains (added
+    True). first[p], partner[p]: the pair's grains; reach[p] = r_i + r_j [d]. Flags status[i] on
+    an overlap beyond max_overlap x the smaller radius or coincident centres.
     """
     k = lo
     for p in range(lo, hi):
-        i = first[p]
         j = partner[p]
+        if (j < m1) != added:
+            continue
+        i = first[p]
         d0 = x[i, 0] - x[j, 0]
         d1 = x[i, 1] - x[j, 1]
         d2 = x[i, 2] - x[j, 2]
         now = d0 * d0 + d1 * d1 + d2 * d2 < reach[p] * reach[p]
         if touch[p] > now:
-            _release(p, xi, pf, pti, ptj, scatter)
+            _release(p, xi, pf, pti, ptj)
         touch[p] = now
         contact[k] = p
         k += now
@@ -99,12 +99,12 @@ def _block_pairs(lo, hi, batch, x, v, w, r, first, partner, reach, eta_pair, xi,
             for a in range(3):
                 xi[p, a] = batch[at(XI0 + a, c)]
                 pf[p, a] = batch[at(F0 + a, c)]
-            if not scatter:
+            if not added:
                 for a in range(3):
                     pti[p, a] = batch[at(TI0 + a, c)]
                     ptj[p, a] = batch[at(TJ0 + a, c)]
             _check(batch, c, first[p], status, max_overlap)
-        if scatter:
+        if added:
             _add_to_grains(batch, count, contact[q0:q0 + count], first, partner, f, tq)
 
 
@@ -149,40 +149,88 @@ def _store(f, tq, i, f0, f1, f2, t0, t1, t2):
 
 
 @njit(parallel=True, **KERNEL)
-def pair_forces(x, v, w, r, start, first, partner, reach, eta_pair, xi, touch, pf, pti, ptj, contact,
-                status, dt, k_n, k_t, damping_t, mu, max_overlap):
-    """Force on i (pf) and torques on i (pti) and j (ptj) of every touching listed pair, stored in
-    the pair's slot for ``add_pairs``; blocks of BLOCK grains (one contiguous slice of pairs each)
-    are shared out between the threads. xi updated in place."""
-    n = start.shape[0] - 1
+def crossing_forces(x, v, w, r, start, blocks, first, partner, reach, eta_pair, xi, touch, pf, pti, ptj,
+                    contact, status, dt, k_n, k_t, damping_t, mu, max_overlap):
+    """First stage of the pair forces on several threads: the pairs crossing from one thread's range
+    of grains to a later one, whose force on i (pf) and torques on i (pti) and j (ptj) are stored
+    in the pair's slot for ``pair_forces``. blocks: rows (g0, g1, m1) of grains g0..g1-1 whose
+    pairs with a second grain from m1 on cross (grains.dem.neighbours.crossing_blocks); shared out
+    between the threads."""
     unused = np.empty((0, 3))
-    for b in prange((n + BLOCK - 1) // BLOCK):
+    for b in prange(blocks.shape[0]):
         batch = np.empty(ROWS * CHUNK)
-        _block_pairs(start[b * BLOCK], start[min(n, (b + 1) * BLOCK)], batch, x, v, w, r, first, partner,
-                     reach, eta_pair, xi, touch, pf, pti, ptj, unused, unused, contact, status, dt, k_n, k_t,
-                     damping_t, mu, max_overlap, False)
+        _block_pairs(start[blocks[b, 0]], start[blocks[b, 1]], blocks[b, 2], batch, x, v, w, r, first,
+                     partner, reach, eta_pair, xi, touch, pf, pti, ptj, unused, unused, contact, status, dt,
+                     k_n, k_t, damping_t, mu, max_overlap, False)
 
 
 @njit(parallel=True, **KERNEL)
-def pair_forces_added(x, v, w, r, start, first, partner, reach, eta_pair, xi, touch, pf, f, tq, contact,
-                      status, dt, k_n, k_t, damping_t, mu, max_overlap):
+def pair_forces(x, v, w, r, start, cross, split, first, partner, tstart, tpair, reach, eta_pair, xi, touch,
+                pf, pti, ptj, f, tq, contact, status, dt, k_n, k_t, damping_t, mu, max_overlap):
     """Every touching listed pair's force and torques added to f [m g] and tq [m g d] of both grains,
-    on one thread, pair after pair in increasing order: each grain receives its partners below
-    (increasing first member), then above (increasing j), the order ``add_pairs`` sums in, so the
-    result is the same bit for bit as pair_forces + add_pairs. pf (force on i) and xi are kept
-    per pair for the saved state and the stresses.
+    after ``crossing_forces``. Thread u owns grains split[u]..split[u+1]-1: it adds to them the
+    stored crossing pairs they are the second member of (first members below its range, increasing),
+    then runs the contact law on its other pairs in increasing order, adding each to both grains at
+    once (blocks of BLOCK grains), then adds its own stored crossing pairs (increasing j, the last
+    partners above). Each grain therefore receives its partners below (increasing first member),
+    then above (increasing j), whatever the thread count. pf (force on i) and xi are kept per pair
+    for the saved state and the stresses.
 
-    The loop over blocks is the body of a one-iteration prange: numba then compiles it with its
-    arrays marked as not aliasing each other, which the batches need to run at full speed
-    (measured: 1.6x slower as a plain loop)."""
-    n = start.shape[0] - 1
-    for _ in prange(1):
+    The loop runs as a prange even on one thread: numba compiles a prange body with its arrays
+    marked as not aliasing each other, which the batches need to run at full speed (measured: the
+    same loop in a plain function is 1.6x slower)."""
+    for u in prange(split.shape[0] - 1):
         batch = np.empty(ROWS * CHUNK)
-        unused = np.empty((0, 3))
-        for b in range((n + BLOCK - 1) // BLOCK):
-            _block_pairs(start[b * BLOCK], start[min(n, (b + 1) * BLOCK)], batch, x, v, w, r, first,
-                         partner, reach, eta_pair, xi, touch, pf, unused, unused, f, tq, contact, status, dt,
-                         k_n, k_t, damping_t, mu, max_overlap, True)
+        m0 = split[u]
+        m1 = split[u + 1]
+        if m0 > 0:
+            _add_received(m0, m1, tstart, tpair, first, pf, ptj, f, tq)
+        for g0 in range(m0, m1, BLOCK):
+            _block_pairs(start[g0], start[min(g0 + BLOCK, m1)], m1, batch, x, v, w, r, first, partner,
+                         reach, eta_pair, xi, touch, pf, pti, ptj, f, tq, contact, status, dt, k_n, k_t,
+                         damping_t, mu, max_overlap, True)
+        if m1 < start.shape[0] - 1:
+            _add_crossing(m0, m1, start, cross, pf, pti, f, tq)
+
+
+@njit(**INLINE)
+def _add_received(m0, m1, tstart, tpair, first, pf, ptj, f, tq):
+    """Add to each grain g of m0..m1-1 the stored pairs of which it is the second member and whose
+    first member lies below m0, in increasing first member (they come first among its partners). A
+    pair not touching stores zeros, so every such listed pair is added, without a branch."""
+    for g in range(m0, m1):
+        q = tstart[g]
+        if q == tstart[g + 1] or first[tpair[q]] >= m0:
+            continue
+        f0, f1, f2, t0, t1, t2 = f[g, 0], f[g, 1], f[g, 2], tq[g, 0], tq[g, 1], tq[g, 2]
+        while q < tstart[g + 1] and first[tpair[q]] < m0:
+            p = tpair[q]
+            f0 -= pf[p, 0]
+            f1 -= pf[p, 1]
+            f2 -= pf[p, 2]
+            t0 += ptj[p, 0]
+            t1 += ptj[p, 1]
+            t2 += ptj[p, 2]
+            q += 1
+        _store(f, tq, g, f0, f1, f2, t0, t1, t2)
+
+
+@njit(**INLINE)
+def _add_crossing(m0, m1, start, cross, pf, pti, f, tq):
+    """Add to each grain i of m0..m1-1 its stored crossing pairs cross[i]..start[i+1]-1 (increasing
+    j, the last of its partners above)."""
+    for i in range(m0, m1):
+        if cross[i] == start[i + 1]:
+            continue
+        f0, f1, f2, t0, t1, t2 = f[i, 0], f[i, 1], f[i, 2], tq[i, 0], tq[i, 1], tq[i, 2]
+        for p in range(cross[i], start[i + 1]):
+            f0 += pf[p, 0]
+            f1 += pf[p, 1]
+            f2 += pf[p, 2]
+            t0 += pti[p, 0]
+            t1 += pti[p, 1]
+            t2 += pti[p, 2]
+        _store(f, tq, i, f0, f1, f2, t0, t1, t2)
 
 
 @njit(**INLINE)
@@ -302,27 +350,4 @@ def body_and_walls(i, x, v, w, r, m, status, wxi, wf, wmask, eta_wall, lower, up
                 wxi[q, a] = 0.0
                 wf[q, a] = 0.0
     wmask[i] = mask
-    return f0, f1, f2, t0, t1, t2
-
-
-@njit(**INLINE)
-def add_pairs(i, start, tstart, tpair, pf, pti, ptj, f0, f1, f2, t0, t1, t2):
-    """Add to the force (f0, f1, f2) and torque (t0, t1, t2) on grain i the stored pairs below i
-    (increasing first member), then above i (increasing j). A pair not touching stores zeros, so
-    every listed pair is added, without a branch."""
-    for q in range(tstart[i], tstart[i + 1]):
-        p = tpair[q]
-        f0 -= pf[p, 0]
-        f1 -= pf[p, 1]
-        f2 -= pf[p, 2]
-        t0 += ptj[p, 0]
-        t1 += ptj[p, 1]
-        t2 += ptj[p, 2]
-    for p in range(start[i], start[i + 1]):
-        f0 += pf[p, 0]
-        f1 += pf[p, 1]
-        f2 += pf[p, 2]
-        t0 += pti[p, 0]
-        t1 += pti[p, 1]
-        t2 += pti[p, 2]
     return f0, f1, f2, t0, t1, t2

@@ -80,23 +80,12 @@ def drift(x, v, w, r, m, f, tq, inv_m, inv_I, x_ref, status, wxi, wf, wmask, eta
 
 
 @njit(parallel=True, **KERNEL)
-def kick(v, w, f, tq, inv_m, inv_I, status, start, tstart, tpair, pf, pti, ptj, dt, stored):
-    """Second half kick; first, if the pair forces were stored (``stored``, several threads), add
-    them to the body and wall forces in f, tq (grains.dem.forces.add_pairs). Returns the number of
-    grains flagged by the force kernels."""
+def kick(v, w, f, tq, inv_m, inv_I, status, dt):
+    """Second half kick; returns the number of grains flagged by the force kernels."""
     n = v.shape[0]
     h = 0.5 * dt
     bad = 0
     for g in prange(n):
-        if stored:
-            f0, f1, f2, t0, t1, t2 = _forces.add_pairs(g, start, tstart, tpair, pf, pti, ptj, f[g, 0],
-                                                       f[g, 1], f[g, 2], tq[g, 0], tq[g, 1], tq[g, 2])
-            f[g, 0] = f0
-            f[g, 1] = f1
-            f[g, 2] = f2
-            tq[g, 0] = t0
-            tq[g, 1] = t1
-            tq[g, 2] = t2
         for a in range(3):
             v[g, a] += h * f[g, a] * inv_m[g]
             w[g, a] += h * tq[g, a] * inv_I[g]
@@ -106,18 +95,17 @@ def kick(v, w, f, tq, inv_m, inv_I, status, start, tstart, tpair, pf, pti, ptj, 
 
 
 @njit(**KERNEL)
-def run_steps(n_steps, resume, threads, x, v, w, r, m, inv_m, inv_I, f, tq, x_ref, status,
-              start, first, partner, reach, xi, touch, eta_pair, pf, pti, ptj, contact, tstart, tpair,
-              wxi, wf, wmask, eta_wall, lower, upper, dt, half_skin2,
+def run_steps(n_steps, resume, x, v, w, r, m, inv_m, inv_I, f, tq, x_ref, status,
+              start, cross, split, crossing, first, partner, reach, xi, touch, eta_pair, pf, pti, ptj,
+              contact, tstart, tpair, wxi, wf, wmask, eta_wall, lower, upper, dt, half_skin2,
               k_n, k_t, damping_t, mu, gravity, F, sx, sy, sz, max_overlap):
     """Advance up to n_steps; returns (DONE | REBUILD | FAILED | FAILED_DRIFT, steps completed).
 
     REBUILD leaves the current step drifted, with its body and wall forces, but without pair
     forces: call again with resume=True after rebuilding the list. resume=True skips the drift of
-    the first step. On one thread the pair forces are added to the grains as they are computed;
-    on several they are stored per pair, then summed per grain (same numbers, grains.dem.forces).
+    the first step. split: the grain ranges of the threads; cross, crossing: their crossing pairs
+    and the blocks that hold them (grains.dem.forces).
     """
-    stored = threads > 1
     for s in range(n_steps):
         if not (resume and s == 0):
             max_disp2, bad = drift(x, v, w, r, m, f, tq, inv_m, inv_I, x_ref, status, wxi, wf, wmask,
@@ -127,13 +115,13 @@ def run_steps(n_steps, resume, threads, x, v, w, r, m, inv_m, inv_I, f, tq, x_re
                 return FAILED_DRIFT, s
             if max_disp2 > half_skin2:
                 return REBUILD, s
-        if stored:
-            _forces.pair_forces(x, v, w, r, start, first, partner, reach, eta_pair, xi, touch, pf, pti, ptj,
-                                contact, status, dt, k_n, k_t, damping_t, mu, max_overlap)
-        else:
-            _forces.pair_forces_added(x, v, w, r, start, first, partner, reach, eta_pair, xi, touch, pf, f,
-                                      tq, contact, status, dt, k_n, k_t, damping_t, mu, max_overlap)
-        bad = kick(v, w, f, tq, inv_m, inv_I, status, start, tstart, tpair, pf, pti, ptj, dt, stored)
+        if crossing.shape[0] > 0:
+            _forces.crossing_forces(x, v, w, r, start, crossing, first, partner, reach, eta_pair, xi, touch,
+                                    pf, pti, ptj, contact, status, dt, k_n, k_t, damping_t, mu, max_overlap)
+        _forces.pair_forces(x, v, w, r, start, cross, split, first, partner, tstart, tpair, reach, eta_pair,
+                            xi, touch, pf, pti, ptj, f, tq, contact, status, dt, k_n, k_t, damping_t, mu,
+                            max_overlap)
+        bad = kick(v, w, f, tq, inv_m, inv_I, status, dt)
         if bad > 0:
             return FAILED, s + 1
     return DONE, n_steps
@@ -271,11 +259,14 @@ class Simulation:
                                                        start, partner)
         self.start, self.partner = start, partner
         self.tstart, self.tpair = neighbours.transpose(start, partner)
+        self.split = neighbours.thread_ranges(start, self.threads)
+        self.cross = neighbours.crossing_pairs(start, partner, self.split)
+        self.crossing = neighbours.crossing_blocks(start, self.cross, self.split, _forces.BLOCK)
         beta = restitution_log_factor(self.params.contact.e)
         self.first, self.reach, self.eta_pair = neighbours.pair_constants(start, partner, self.r, self.m,
                                                                           self.params.contact.k_n, beta)
         self.pf = np.zeros((len(partner), 3))      # filled for touching pairs by the next force evaluation
-        self.pti = np.zeros((len(partner), 3))
+        self.pti = np.zeros((len(partner), 3))     # torques on i and j: stored for crossing pairs only
         self.ptj = np.zeros((len(partner), 3))
         self.contact = np.empty(len(partner), np.int64)
         self.x_ref = self.x.copy()
@@ -293,10 +284,10 @@ class Simulation:
         done, resume = 0, False
         while done < n_steps:
             code, steps = run_steps(
-                n_steps - done, resume, self.threads, self.x, self.v, self.w, self.r, self.m, self.inv_m, self.inv_I,
-                self.f, self.tq, self.x_ref, self.status, self.start, self.first, self.partner, self.reach,
-                self.xi, self.touch, self.eta_pair, self.pf, self.pti, self.ptj, self.contact, self.tstart,
-                self.tpair, self.wxi, self.wf, self.wmask,
+                n_steps - done, resume, self.x, self.v, self.w, self.r, self.m, self.inv_m, self.inv_I,
+                self.f, self.tq, self.x_ref, self.status, self.start, self.cross, self.split, self.crossing,
+                self.first, self.partner, self.reach, self.xi, self.touch, self.eta_pair, self.pf, self.pti,
+                self.ptj, self.contact, self.tstart, self.tpair, self.wxi, self.wf, self.wmask,
                 self.eta_wall, self.lower, self.upper, nm.dt, half_skin2, c.k_n, c.k_tangential,
                 c.damping_t, c.mu, nm.gravity, float(self.F), fc.sigma_x, fc.sigma_y, fc.sigma_z,
                 nm.max_overlap)

@@ -169,3 +169,45 @@ def pair_constants(start, partner, r, m, k_n, beta):
             reach[p] = r[i] + r[j]
             eta[p] = normal_damping(k_n, m[i] * m[j] / (m[i] + m[j]), beta)
     return first, reach, eta
+
+
+def thread_ranges(start, threads: int) -> np.ndarray:
+    """Grain boundaries 0 = split[0] <= ... <= split[threads] = n of contiguous ranges of grains
+    holding about equal numbers of listed pairs: the share of each thread in the force pass."""
+    n = start.shape[0] - 1
+    inner = np.searchsorted(start, np.arange(1, threads) * (start[n] / threads))
+    return np.concatenate([[0], np.minimum(inner, n), [n]]).astype(np.int64)
+
+
+@njit(**EXACT)
+def crossing_pairs(start, partner, split):
+    """For each grain i, cross[i]: the first of its listed pairs whose second member lies beyond the
+    range of split holding i (a later thread's grain), or start[i+1] if none. Partners are sorted,
+    so the crossing pairs of i are its last ones, cross[i]..start[i+1]-1."""
+    cross = np.empty(start.shape[0] - 1, np.int64)
+    for u in range(split.shape[0] - 1):
+        for i in range(split[u], split[u + 1]):
+            p = start[i + 1]
+            while p > start[i] and partner[p - 1] >= split[u + 1]:
+                p -= 1
+            cross[i] = p
+    return cross
+
+
+@njit(**EXACT)
+def crossing_blocks(start, cross, split, block):
+    """The work items of the crossing stage: rows (g0, g1, m1) of at most ``block`` consecutive
+    grains g0..g1-1 of one thread's range (ending at m1), from the first grain of the range that
+    has a crossing pair on; ranges without crossing pairs give none."""
+    rows = []
+    for u in range(split.shape[0] - 1):
+        m1 = split[u + 1]
+        g = split[u]
+        while g < m1 and cross[g] == start[g + 1]:
+            g += 1
+        for g0 in range(g, m1, block):
+            rows.append((g0, min(g0 + block, m1), m1))
+    out = np.empty((len(rows), 3), np.int64)
+    for k in range(len(rows)):
+        out[k, 0], out[k, 1], out[k, 2] = rows[k]
+    return out
