@@ -120,7 +120,7 @@ def _add_to_grains(batch, count, pairs, first, partner, f, tq):
         p = pairs[c]
         if first[p] != i:
             if i >= 0:
-                _store(f, tq, i, f0, f1, f2, t0, t1, t2)
+                store_force(f, tq, i, f0, f1, f2, t0, t1, t2)
             i = first[p]
             f0, f1, f2, t0, t1, t2 = f[i, 0], f[i, 1], f[i, 2], tq[i, 0], tq[i, 1], tq[i, 2]
         j = partner[p]
@@ -134,12 +134,12 @@ def _add_to_grains(batch, count, pairs, first, partner, f, tq):
             f[j, a] -= batch[at(F0 + a, c)]
             tq[j, a] += batch[at(TJ0 + a, c)]
     if i >= 0:
-        _store(f, tq, i, f0, f1, f2, t0, t1, t2)
+        store_force(f, tq, i, f0, f1, f2, t0, t1, t2)
 
 
 @njit(**INLINE)
-def _store(f, tq, i, f0, f1, f2, t0, t1, t2):
-    """f[i] = (f0, f1, f2), tq[i] = (t0, t1, t2)."""
+def store_force(f, tq, i, f0, f1, f2, t0, t1, t2):
+    """f[i] = (f0, f1, f2) [m g], tq[i] = (t0, t1, t2) [m g d]."""
     f[i, 0] = f0
     f[i, 1] = f1
     f[i, 2] = f2
@@ -212,7 +212,7 @@ def _add_received(m0, m1, tstart, tpair, first, pf, ptj, f, tq):
             t1 += ptj[p, 1]
             t2 += ptj[p, 2]
             q += 1
-        _store(f, tq, g, f0, f1, f2, t0, t1, t2)
+        store_force(f, tq, g, f0, f1, f2, t0, t1, t2)
 
 
 @njit(**INLINE)
@@ -230,7 +230,7 @@ def _add_crossing(m0, m1, start, cross, pf, pti, f, tq):
             t0 += pti[p, 0]
             t1 += pti[p, 1]
             t2 += pti[p, 2]
-        _store(f, tq, i, f0, f1, f2, t0, t1, t2)
+        store_force(f, tq, i, f0, f1, f2, t0, t1, t2)
 
 
 @njit(**INLINE)

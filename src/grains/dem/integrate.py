@@ -69,12 +69,7 @@ def drift(x, v, w, r, m, f, tq, inv_m, inv_I, x_ref, status, wxi, wf, wmask, eta
             f0, f1, f2, t0, t1, t2 = _forces.body_and_walls(
                 i, x, v, w, r, m, status, wxi, wf, wmask, eta_wall, lower, upper, dt, k_n, k_t, damping_t,
                 mu, gravity, F, sx, sy, sz, max_overlap)
-            f[i, 0] = f0
-            f[i, 1] = f1
-            f[i, 2] = f2
-            tq[i, 0] = t0
-            tq[i, 1] = t1
-            tq[i, 2] = t2
+            _forces.store_force(f, tq, i, f0, f1, f2, t0, t1, t2)
         max_disp2 = max(max_disp2, disp2)
     return max_disp2, bad
 
