@@ -126,26 +126,35 @@ def test_a_loaded_state_reports_its_saved_forces_before_any_step(settled, tmp_pa
     np.testing.assert_array_equal(saved.wall_force, loaded.state().wall_force)
 
 
-def _renumbered(state: GrainState, order) -> GrainState:
-    """The same packing with grain order[k] renamed k; a contact whose first grain would come second
-    is turned round (its spring and force change sign)."""
-    new = np.empty_like(order)
-    new[order] = np.arange(len(order))
-    ci, cj = new[state.contact_i], new[state.contact_j]
-    turn = np.where(ci > cj, -1.0, 1.0)[:, None]
-    return GrainState(
-        x=state.x[order], v=state.v[order], w=state.w[order], f=state.f[order], torque=state.torque[order],
-        radius=state.radius[order], t=state.t, step=state.step,
-        contact_i=np.minimum(ci, cj), contact_j=np.maximum(ci, cj),
-        contact_xi=turn * state.contact_xi, contact_force=turn * state.contact_force,
-        wall_xi=state.wall_xi[order], wall_force=state.wall_force[order])
+def test_renumbering_there_and_back_is_the_identity(settled):
+    order = np.random.default_rng(4).permutation(settled.n)
+    back = np.argsort(order)
+    state = settled.state()
+    _assert_same_state(state, state.renumbered(order).renumbered(back))
+
+
+def test_a_renumbered_run_follows_the_same_trajectory_up_to_rounding(settled):
+    """Renaming the grains changes only the order in which each grain's forces are summed: over 500
+    steps of a moving packing (5 rebuilds) the two runs differ at rounding level, which the
+    packing's chaos amplifies by ~10 per 500 steps (measured: 4e-14 d, 2e-12 sqrt(g d)). A contact
+    turned round with the wrong sign of its spring or force would differ by 1e-3 or more."""
+    order = np.random.default_rng(3).permutation(settled.n)
+    a = _moving_packing(settled)
+    b = Simulation(settled.params, settled.state().renumbered(order), threads=1)
+    b.F = a.F
+    a.advance(500)
+    b.advance(500)
+    assert a.cost["rebuilds"] > 0
+    np.testing.assert_allclose(b.x, a.x[order], rtol=0, atol=1e-12)
+    np.testing.assert_allclose(b.v, a.v[order], rtol=0, atol=1e-10)
+    np.testing.assert_allclose(b.w, a.w[order], rtol=0, atol=1e-9)
 
 
 def test_two_threads_agree_bit_for_bit_when_most_pairs_cross_their_ranges(settled):
     """With the grains numbered at random, most pairs join the two threads' ranges of grains, so
     their forces go through the stored crossing stage instead of being added at once; 1 and 2
     threads still give the same bits (tolerance zero)."""
-    state = _renumbered(settled.state(), np.random.default_rng(5).permutation(settled.n))
+    state = settled.state().renumbered(np.random.default_rng(5).permutation(settled.n))
     one = Simulation(settled.params, state, threads=1)
     two = Simulation(settled.params, state, threads=2)
     crossing = np.sum(two.start[1:] - two.cross) / len(two.partner)

@@ -60,6 +60,18 @@ def test_packing_fraction_and_coordination_are_those_of_a_poured_frictional_pack
     assert 3.0 < coordination < 6.5
 
 
+def test_the_rainfall_numbers_its_grains_by_position(settled):
+    """Layers of unit cells from the bottom, then rows in y, then x (neighbours.spatial_order):
+    grains in contact get near indices: half the contacts join grains less than one layer's worth
+    of grains apart (random numbering: a third of all grains)."""
+    cell = np.floor((settled.x - settled.lower) / 1.0).astype(int)
+    key = (cell[:, 2] * 1000 + cell[:, 1]) * 1000 + cell[:, 0]
+    assert np.all(np.diff(key) >= 0)
+    per_layer = settled.n / len(np.unique(cell[:, 2]))
+    state = settled.state()
+    assert np.median(state.contact_j - state.contact_i) < per_layer
+
+
 def test_diameters_follow_the_truncated_gaussian():
     """Mean 1, sd 0.11 before truncation to [0.8, 1.2] (~1.8 sd): the truncated sd is 0.094;
     3 standard errors on 20,000 draws."""

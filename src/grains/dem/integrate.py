@@ -245,6 +245,11 @@ class Simulation:
         state.f[-k:, 2] = -(2.0 * np.asarray(radius)) ** 3 * self.params.numerics.gravity
         self._load(state)
 
+    def renumber(self, order) -> None:
+        """Rename grain order[k] k (GrainState.renumbered), with its contact histories; the costs
+        carry on. The run goes on as before up to rounding: its forces are summed in a new order."""
+        self._load(self.state().renumbered(order))
+
     # ----------------------------------------------------------------- neighbour list
     def _rebuild(self, count: bool = True) -> None:
         numba.set_num_threads(self.threads)

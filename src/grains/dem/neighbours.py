@@ -171,6 +171,16 @@ def pair_constants(start, partner, r, m, k_n, beta):
     return first, reach, eta
 
 
+def spatial_order(x, lower, width: float = 1.0) -> np.ndarray:
+    """An order of the grains by position: layers of cells of ``width`` [d] from the bottom (z),
+    then rows (y), then cells along x; the grains of one cell keep their order. Grains in contact
+    then have near indices, so the force pass reads its partners from cache, and the threads'
+    contiguous ranges of grains are horizontal slabs that share one layer of pairs. Returns the
+    order: the new grain k is the old grain order[k]."""
+    cell = np.floor((np.asarray(x) - np.asarray(lower)) / width).astype(np.int64)
+    return np.lexsort((cell[:, 0], cell[:, 1], cell[:, 2]))
+
+
 def thread_ranges(start, threads: int) -> np.ndarray:
     """Grain boundaries 0 = split[0] <= ... <= split[threads] = n of contiguous ranges of grains
     holding about equal numbers of listed pairs: the share of each thread in the force pass."""

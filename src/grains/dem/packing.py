@@ -3,7 +3,8 @@
 Grain diameters are drawn from a Gaussian of mean 1 and standard deviation d_sd, truncated to
 [d_min, d_max]. Grains are inserted in batches, without overlap, at rest, in a layer at the top of
 the box; each batch falls, and the next is inserted once the layer is clear. When all grains are
-in, the packing settles until the rest criterion holds.
+in, the packing settles until the rest criterion holds. The grains are then numbered by position
+(grains.dem.neighbours.spatial_order): every run from the packing reads its neighbours from cache.
 """
 
 from __future__ import annotations
@@ -16,6 +17,7 @@ import numpy as np
 from numba import njit
 
 from grains.dem.integrate import Simulation
+from grains.dem.neighbours import spatial_order
 from grains.dem.params import DEMParams, GrainParams, RestCriterion, _number, _require
 from grains.dem.rest import settle
 from grains.dem.state import GrainState
@@ -93,7 +95,7 @@ def check_rain_fits(params: DEMParams, rain: RainParams, diameters: np.ndarray) 
 
 def rainfall(params: DEMParams, rain: RainParams, rest: RestCriterion, seed: int, threads: int = 1):
     """Rain params.grains.n grains into the box and let them settle; returns the Simulation at rest,
-    with ``phase_cost`` holding the costs of pouring and of settling.
+    its grains numbered by position, with ``phase_cost`` holding the costs of pouring and of settling.
 
     Random numbers come from np.random.default_rng(seed) only, drawn in Python (never in a
     parallel loop): the same seed, parameters and thread count give the same packing.
@@ -144,6 +146,7 @@ def rainfall(params: DEMParams, rain: RainParams, rest: RestCriterion, seed: int
                                           f"within rest.max_time = {wait_limit:g}")
     poured = dict(sim.cost)
     took = settle(sim, rest, what="rainfall packing")
+    sim.renumber(spatial_order(sim.x, sim.lower))
     sim.phase_cost = {"pour": poured, "settle": {k: sim.cost[k] - poured[k] for k in poured}}
     LOG.info("rainfall: at rest at t = %.2f after settling for %.2f", sim.t, took)
     return sim

@@ -66,6 +66,21 @@ class GrainState:
             raise ConfigError(f"state: grain {g} at {self.x[g].tolist()} is outside the box "
                               f"{list(box.lower)}-{list(box.upper)}")
 
+    def renumbered(self, order) -> "GrainState":
+        """The same packing with grain order[k] renamed k. A contact whose first grain would come
+        second is turned round: its spring and its force on the first grain change sign."""
+        order = np.asarray(order, np.int64)
+        new = np.empty_like(order)
+        new[order] = np.arange(len(order))
+        ci, cj = new[self.contact_i], new[self.contact_j]
+        turn = np.where(ci > cj, -1.0, 1.0)[:, None]
+        return GrainState(
+            x=self.x[order], v=self.v[order], w=self.w[order], f=self.f[order], torque=self.torque[order],
+            radius=self.radius[order], t=self.t, step=self.step,
+            contact_i=np.minimum(ci, cj), contact_j=np.maximum(ci, cj),
+            contact_xi=turn * self.contact_xi, contact_force=turn * self.contact_force,
+            wall_xi=self.wall_xi[order], wall_force=self.wall_force[order])
+
     # ------------------------------------------------------------ Dataset round trip
     def to_dataset(self) -> xr.Dataset:
         vec = ("grain", "component")
