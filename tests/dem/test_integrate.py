@@ -6,6 +6,7 @@ import pytest
 from grains import io
 from grains.dem.integrate import Simulation
 from grains.dem.state import GrainState
+from grains.errors import ConfigError
 
 from .scenes import scene
 
@@ -131,6 +132,13 @@ def test_renumbering_there_and_back_is_the_identity(settled):
     back = np.argsort(order)
     state = settled.state()
     _assert_same_state(state, state.renumbered(order).renumbered(back))
+
+
+@pytest.mark.parametrize("order", [[0, 0, 1], [0, 1], [2, 1, 3]])
+def test_a_renumbering_that_is_not_a_permutation_is_refused(order):
+    state = GrainState.at_rest(np.zeros((3, 3)), np.full(3, 0.5))
+    with pytest.raises(ConfigError, match="not a permutation of the 3 grain indices"):
+        state.renumbered(order)
 
 
 def test_a_renumbered_run_follows_the_same_trajectory_up_to_rounding(settled):

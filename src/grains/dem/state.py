@@ -70,6 +70,9 @@ class GrainState:
         """The same packing with grain order[k] renamed k. A contact whose first grain would come
         second is turned round: its spring and its force on the first grain change sign."""
         order = np.asarray(order, np.int64)
+        if order.shape != (self.n,) or not np.array_equal(np.sort(order), np.arange(self.n)):
+            raise ConfigError(f"renumbering: order of shape {order.shape} is not a permutation of the "
+                              f"{self.n} grain indices 0..{self.n - 1}")
         new = np.empty_like(order)
         new[order] = np.arange(len(order))
         ci, cj = new[self.contact_i], new[self.contact_j]
