@@ -84,9 +84,10 @@ def test_same_input_gives_bit_identical_runs(settled):
 
 def test_one_and_two_threads_agree_bit_for_bit(settled):
     """The force on each grain is summed in one fixed order (body, walls, partners below, partners
-    above) whatever the threads: one thread adds each pair to both grains as it is computed, two
-    store the pairs and sum them per grain. So the tolerance is zero rather than rounding, across
-    neighbour-list rebuilds too."""
+    above) whatever the threads: each thread adds each pair to both grains as it is computed, and
+    only the pairs crossing between the threads' ranges are stored and added where one thread
+    would add them. So the tolerance is zero rather than rounding, across neighbour-list rebuilds
+    too."""
     a = _moving_packing(settled)
     b = Simulation(settled.params, settled.state(), threads=2)
     b.F = a.F

@@ -6,10 +6,11 @@ vectorizes, and adds its results to both grains at once, pair after pair in incr
 that each grain receives its partners below (increasing i), then above (increasing j).
 
 On several threads each owns a contiguous range of grains (about equal numbers of pairs) and
-adds to its own grains only. The pairs crossing to a later range (5 % of the pairs of the paper's
-packing on 2 threads) are computed first and stored (``crossing_forces``); then each thread adds the crossing pairs its grains receive, runs
-its other pairs, and adds its own crossing pairs last (``pair_forces``): the same additions in the
-same order as on one thread.
+adds to its own grains only. The pairs crossing to a later range (1.7 % of the pairs of the paper's
+packing on 2 threads, numbered by position; 5.3 % in insertion order) are computed first and stored
+(``crossing_forces``); then each thread adds the crossing pairs its grains receive, runs its other
+pairs, and adds its own crossing pairs last (``pair_forces``): the same additions in the same order
+as on one thread.
 
 Every grain's sum therefore has one order (body, walls, partners below, partners above), and
 every contact one result (batches hold whole contacts), whatever the thread count and the rebuild
@@ -67,8 +68,9 @@ def _block_pairs(lo, hi, m1, batch, x, v, w, r, first, partner, reach, eta_pair,
     whose second grain lies below m1 (added True), or the crossing ones, from m1 on (added False).
 
     A first sweep marks the pairs whose surfaces overlap (touch), releases those that stopped
-    touching, and lists the touching ones in ``contact[lo:]`` without a branch per pair; then, CHUNK contacts at a time, their inputs are copied into ``batch``, the contact law
-    runs on the batch (``contact_batch``) and its results are copied out: the spring (xi) and the
+    touching, and lists the touching ones in ``contact[lo:]`` without a branch per pair; then,
+    CHUNK contacts at a time, their inputs are copied into ``batch``, the contact law runs on the
+    batch (``contact_batch``) and its results are copied out: the spring (xi) and the
     force on i (pf) to the pair's slot, and then either the torques on i (pti) and j (ptj) to the
     slot too (added False), or force and torques added at once to f and tq of both grains (added
     True). first[p], partner[p]: the pair's grains; reach[p] = r_i + r_j [d]. Flags status[i] on
