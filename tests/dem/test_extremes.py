@@ -12,16 +12,17 @@ from grains.dem.integrate import Simulation
 from grains.dem.packing import rainfall
 from grains.dem.params import RainParams, draw_diameters
 from grains.dem.params import (BoxParams, ContactParams, DEMParams, GrainParams, NumericsParams,
-                               RestCriterion, restitution_log_factor, shortest_collision, stability_limit,
-                               verlet_stability_limit)
+                               RestCriterion, applied_damping_ratio, largest_dt_fraction, shortest_collision,
+                               stability_limit, verlet_stability_limit)
+from grains.dem.restitution import continuous_damping_ratio
 from grains.dem.rest import settle
-from grains.dem.scenes import head_on, scene
+from grains.dem.scenes import head_on, phased_collisions, scene
 from grains.dem.state import GrainState
 from grains.errors import ConfigError, SimulationError
 from tests.helpers import pair_overlap, through_contact
 
 
-BETA = restitution_log_factor(0.86)
+BETA = continuous_damping_ratio(0.86)
 # Static equilibrium of a few grains: net forces below 1e-7 m g, speeds below 1e-6 sqrt(g d).
 STILL = RestCriterion(max_speed=1.0e-6, ke_per_grain=1.0e-13, max_force=1.0e-7, check_every=0.5, hold=2,
                       max_time=400.0)
@@ -35,9 +36,13 @@ def _resting(**contact) -> Simulation:
     return sim
 
 
-def _past_the_check(sim, dt):
-    """Set dt without the time-step check, to show what that check protects against."""
+def _past_the_check(sim, dt, beta):
+    """Set dt without the time-step check, to show what that check protects against, and the grains'
+    wall dashpots to the damping ratio beta: beyond the admitted steps the engine's table of damping
+    (grains.dem.restitution) does not reach, and the stability of the step map is a property of the
+    damping ratio it is given."""
     object.__setattr__(sim.params.numerics, "dt", dt)
+    sim.walls.eta_wall[:] = 2.0 * beta * np.sqrt(sim.m * sim.params.contact.k_n)
 
 
 # ----------------------------------------------------------------------------- time step
@@ -50,7 +55,7 @@ def test_normal_spring_is_stable_below_the_verlet_limit_and_diverges_above(facto
     sim = _resting()
     z_rest = sim.x[0, 2]
     sim.v[0, 2] = 1.0e-4
-    _past_the_check(sim, factor * verlet_stability_limit(100.0, BETA))
+    _past_the_check(sim, factor * verlet_stability_limit(100.0, BETA), BETA)
     deviation = []
     for _ in range(200):
         sim.advance(1)
@@ -71,7 +76,7 @@ def test_stuck_tangential_spring_is_stable_below_its_verlet_limit_and_diverges_a
     sim = _resting(mu=1.0e3)
     u0 = 1.0e-4
     sim.v[0, 0] = u0
-    _past_the_check(sim, factor * verlet_stability_limit(100.0, 1.75 * BETA))
+    _past_the_check(sim, factor * verlet_stability_limit(100.0, 1.75 * BETA), BETA)
     slip = []
     for _ in range(300):
         sim.advance(1)
@@ -83,12 +88,17 @@ def test_stuck_tangential_spring_is_stable_below_its_verlet_limit_and_diverges_a
         assert max(slip[:60]) > 100 * u0
 
 
-def test_stability_limit_is_that_of_the_stiffest_lightest_pair():
+@pytest.mark.parametrize("dt", [5.0e-4, 2.0e-3])
+def test_stability_limit_is_that_of_the_stiffest_lightest_pair_with_the_damping_applied(dt):
     """Two grains of d_min = 0.8 (m_eff = 0.256): omega = sqrt(k_n / m_eff); the tangential spring
-    (damping ratio 7/4 beta) is the stricter one. A wall contact (m_eff = m) allows sqrt(2) more."""
-    t_s, spring = stability_limit(ContactParams(), GrainParams())
+    (damping ratio 7/4 beta_d) is the stricter one, beta_d the damping the engine applies at dt
+    (params.applied_damping_ratio), not the continuous beta. A wall contact (m_eff = m) allows
+    sqrt(2) more at the same damping ratio."""
+    t_s, spring = stability_limit(ContactParams(), GrainParams(), dt)
     assert spring == "the tangential spring of two grains of diameter d_min = 0.8"
-    b = 1.75 * BETA
+    beta = applied_damping_ratio(ContactParams(), 0.256, dt)
+    assert beta != pytest.approx(BETA, rel=1e-6)
+    b = 1.75 * beta
     assert t_s == pytest.approx(2 * (math.sqrt(1 + b**2) - b) * math.sqrt(0.256 / 1.0e4), rel=1e-12)
     wall = verlet_stability_limit(math.sqrt(1.0e4 / 0.8**3), b)
     assert wall == pytest.approx(math.sqrt(2) * t_s, rel=1e-12)
@@ -96,27 +106,34 @@ def test_stability_limit_is_that_of_the_stiffest_lightest_pair():
 
 @pytest.mark.parametrize("ratio", [1.0, 1.5])
 def test_time_step_at_or_beyond_the_stability_limit_is_refused_naming_pair_and_limits(ratio):
-    """Default law and sizes: stability limit 0.009306, resolution limit 0.05 t_c = 0.0007957."""
-    t_s, _ = stability_limit(ContactParams(), GrainParams())
+    """Default law and sizes: resolution limit 0.05 t_c = 0.0007957; the stability limit quoted is the
+    one with the damping applied at that dt, 0.009308 (0.009306 with the continuous damping)."""
+    t_s, _ = stability_limit(ContactParams(), GrainParams(), 0.0007957)
     dt = ratio * t_s
     with pytest.raises(ConfigError, match=rf"dem.numerics.dt = {dt:g}: must be <= 0.0007957, 0.05 x the "
                                           r"collision time 0.01591 of two grains of diameter d_min = 0.8 "
-                                          r"\(stability limit 0.009306, of the tangential spring"):
+                                          r"\(stability limit 0.009308, of the tangential spring"):
         DEMParams(numerics=NumericsParams(dt=dt))
 
 
 @pytest.mark.parametrize("e", [1.0, 0.86, 0.1, 1.0e-3])
 def test_max_dt_fraction_is_refused_where_it_would_admit_half_the_stability_limit(e):
-    """Allowed max_dt_fraction = t_s / (2 t_c) = (sqrt(1 + b^2) - b) sqrt(1 - beta^2) / pi with
+    """The allowed max_dt_fraction f solves f t_c = t_s(f t_c) / 2, t_s with the damping applied at
+    f t_c. With the continuous damping it would be (sqrt(1 + b^2) - b) sqrt(1 - beta^2) / pi,
     b = 7/4 beta (k_t = 2/7 k_n, damping_t = 1/2): 1/pi for e = 1, 0.292 for the paper's 0.86, 0.038
-    for e = 1e-3, whose collisions are long compared with 1/omega. Just below: accepted; just above:
-    refused with the largest allowed value."""
-    beta = restitution_log_factor(e)
+    for e = 1e-3, whose collisions are long compared with 1/omega; the applied damping is lighter and
+    moves it by less than 15 %. Just below: accepted; just above: refused with the largest allowed
+    value."""
+    beta = continuous_damping_ratio(e)
     b = 1.75 * beta
-    allowed = (math.sqrt(1 + b**2) - b) * math.sqrt(1 - beta**2) / math.pi
+    continuous = (math.sqrt(1 + b**2) - b) * math.sqrt(1 - beta**2) / math.pi
     contact = ContactParams(e=e)
-    ok = min(0.3, 0.999 * allowed)
+    allowed = largest_dt_fraction(contact, GrainParams())
     t_c, _ = shortest_collision(contact, GrainParams())
+    t_s, _ = stability_limit(contact, GrainParams(), allowed * t_c)
+    assert allowed * t_c == pytest.approx(0.5 * t_s, rel=1e-8)
+    assert allowed == pytest.approx(continuous, rel=0.15)
+    ok = min(0.3, 0.999 * allowed)
     DEMParams(contact=contact, numerics=NumericsParams(dt=ok * t_c, max_dt_fraction=ok))
     if 1.001 * allowed <= 0.3:
         bad = 1.001 * allowed
@@ -150,22 +167,17 @@ def test_perfectly_elastic_collision_returns_the_speed(r_i, r_j):
     assert abs(steps * omega_dt - math.pi) <= 2 * omega_dt
 
 
-def test_nearly_inelastic_collision_dissipates_the_energy_and_converges_to_e():
-    """e = 1e-3 (max_dt_fraction 0.03, allowed 0.038). The dashpot reads the half-step velocity, an
-    error of first order in omega dt on ln e, which matters when |ln e| is large: at dt = 5e-4
-    (omega dt = 0.071) the rebound is 1.6e-4 instead of 1e-3, yet the energy lost, 1 - e^2, is right
-    to 1e-6 and nothing turns negative or NaN; at omega dt = 2e-3 the rebound is e within 5 % (3.4 %
-    expected)."""
+def test_nearly_inelastic_collision_dissipates_the_energy_and_rebounds_with_e_on_average():
+    """e = 1e-3 (max_dt_fraction 0.03, allowed 0.043), dt = 5e-4 (omega dt = 0.071): over 256 entry
+    phases every rebound is positive and below 1.5 e (the spread over phases, grains.dem.restitution),
+    their mean is e within 1 % (the continuous damping gave 1.6e-4 at one phase), and the energy lost,
+    1 - e^2, is right to 1e-6; nothing turns negative or NaN."""
     e = 1.0e-3
-    coarse = head_on(0.5, 0.5, 1.0, contact=ContactParams(e=e), max_dt_fraction=0.03)
-    through_contact(coarse, lambda s: pair_overlap(s) > 0)
-    rebound = coarse.v[1, 0] - coarse.v[0, 0]
-    assert 0 < rebound < e
-    assert 1 - rebound**2 == pytest.approx(1 - e**2, abs=1e-6)
-    fine = head_on(0.5, 0.5, 1.0, contact=ContactParams(e=e), max_dt_fraction=0.03,
-                   dt=2.0e-3 / math.sqrt(2.0e4))
-    through_contact(fine, lambda s: pair_overlap(s) > 0)
-    assert fine.v[1, 0] - fine.v[0, 0] == pytest.approx(e, rel=5e-2)
+    out = phased_collisions((0.5, 0.5), 1.0, 256, dt=5.0e-4, contact=ContactParams(e=e),
+                            max_dt_fraction=0.03).run(5000)
+    assert np.all(np.isfinite(out["e"])) and np.all((out["e"] > 0) & (out["e"] < 1.5 * e))
+    assert out["e"].mean() == pytest.approx(e, rel=1e-2)
+    assert np.all(np.abs(out["e"] ** 2 - e**2) < 1e-6)
 
 
 def test_frictionless_oblique_impact_keeps_tangential_velocity_and_spin_exactly():

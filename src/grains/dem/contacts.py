@@ -13,19 +13,34 @@ so that a rigid rotation of a touching pair gives v_c = 0 exactly. Forces return
 
 import math
 
+import numpy as np
 from numba import njit
 
-from grains.dem._jit import INLINE
+from grains.dem._jit import EXACT, INLINE
 
 
 @njit(**INLINE)
-def normal_damping(k_n, m_eff, beta):
-    """Dashpot coefficient giving restitution e to a contact of effective mass m_eff.
+def normal_damping(k_n, m_eff, dt, omega0, step, beta):
+    """Dashpot coefficient with which the engine's collisions of effective mass m_eff rebound with e
+    at time step dt (grains.dem.restitution):
 
-    eta_n = 2 beta sqrt(m_eff k_n), beta = -ln e / sqrt(pi^2 + ln^2 e)
-    k_n [m g / d], m_eff [m], beta [1]  ->  eta_n [m sqrt(g / d)]
+    eta_n = 2 beta_d(Omega) sqrt(m_eff k_n),  Omega = sqrt(k_n / m_eff) dt,
+    beta_d interpolated linearly in the table beta[k] at Omega = omega0 + k step.
+    k_n [m g / d], m_eff [m], dt [sqrt(d/g)]  ->  eta_n [m sqrt(g / d)]
     """
-    return 2.0 * beta * math.sqrt(m_eff * k_n)
+    x = (math.sqrt(k_n / m_eff) * dt - omega0) / step
+    k = min(max(int(math.floor(x)), 0), beta.shape[0] - 2)
+    ratio = beta[k] + (x - k) * (beta[k + 1] - beta[k])
+    return 2.0 * ratio * math.sqrt(m_eff * k_n)
+
+
+@njit(**EXACT)
+def wall_damping(m, k_n, dt, omega0, step, beta):
+    """eta_n [m sqrt(g/d)] of each grain's wall contacts (m_eff = m [m]), as :func:`normal_damping`."""
+    eta = np.empty(m.shape[0])
+    for i in range(m.shape[0]):
+        eta[i] = normal_damping(k_n, m[i], dt, omega0, step, beta)
+    return eta
 
 
 @njit(**INLINE)

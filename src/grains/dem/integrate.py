@@ -24,10 +24,10 @@ import numpy as np
 from numba import njit, prange
 
 from grains.dem._jit import KERNEL
+from grains.dem import contacts, neighbours, restitution
 from grains.dem import forces as _forces
-from grains.dem import neighbours
 from grains.dem.kernel_state import Body, Grains, Law, Pairs, Walls
-from grains.dem.params import DEMParams, restitution_log_factor
+from grains.dem.params import DEMParams
 from grains.dem.state import GrainState
 from grains.dem.walls import N_WALLS, NAMES as WALL_NAMES
 from grains.errors import ConfigError, SimulationError
@@ -135,6 +135,9 @@ class Simulation:
     costs; the constants come from ``params`` at each call of ``advance``.
 
     ``F`` [m g] is the amplitude of the focused force, switchable between calls of ``advance``.
+    ``damping`` is the table of damping ratios with which every contact of the run rebounds with e at
+    its dt (grains.dem.restitution.damping_table): the kernels interpolate each pair's and each wall
+    contact's dashpot in it.
     """
 
     def __init__(self, params: DEMParams, state: GrainState, threads: int = 1):
@@ -159,12 +162,14 @@ class Simulation:
                           for a in (state.x, state.v, state.w, state.f, state.torque))
         self.grains = Grains(x=x, v=v, w=w, f=f, tq=tq, r=r, m=m, inv_m=1.0 / m, inv_I=1.0 / grain_inertia(r),
                              status=np.zeros(n, np.int8))
-        beta = restitution_log_factor(self.params.contact.e)
+        c, dt = self.params.contact, self.params.numerics.dt
+        self.damping = restitution.damping_table(c.e, c.k_n, dt, *restitution.contact_masses(
+            self.params.grains.d_min, self.params.grains.d_max))
         self.walls = Walls(
             wxi=np.array(state.wall_xi, dtype=np.float64).reshape(N_WALLS * n, 3).copy(),
             wf=np.array(state.wall_force, dtype=np.float64).reshape(N_WALLS * n, 3).copy(),
             wmask=np.full(n, (1 << N_WALLS) - 1, np.uint8),
-            eta_wall=2.0 * beta * np.sqrt(m * self.params.contact.k_n),
+            eta_wall=contacts.wall_damping(m, c.k_n, dt, *self._table()),
             lower=np.array(self.params.box.lower), upper=np.array(self.params.box.upper))
         # a one-pair-per-contact list of the saved springs and forces, which the real list carries over
         ci = np.asarray(state.contact_i, np.int64)
@@ -212,6 +217,10 @@ class Simulation:
         raise ConfigError(f"state: grain {k} overlaps {who} by {worst:.4g} d, beyond "
                           f"dem.numerics.max_overlap = {limit:g} x the smaller radius; the overlap guard "
                           f"would stop the run at once")
+
+    def _table(self) -> tuple:
+        """The damping table's (omega0, step, beta), as the kernels take it."""
+        return self.damping.omega0, self.damping.step, self.damping.beta
 
     @property
     def n(self) -> int:
@@ -265,9 +274,8 @@ class Simulation:
         tstart, tpair = neighbours.transpose(start, partner)
         split = neighbours.thread_ranges(start, self.threads)
         cross = neighbours.crossing_pairs(start, partner, split)
-        beta = restitution_log_factor(self.params.contact.e)
         first, reach, eta_pair = neighbours.pair_constants(start, partner, g.r, g.m, self.params.contact.k_n,
-                                                           beta)
+                                                           self.params.numerics.dt, *self._table())
         size = len(partner)
         return Pairs(
             start=start, first=first, partner=partner, reach=reach, eta_pair=eta_pair, xi=xi, touch=touch,

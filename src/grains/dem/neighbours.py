@@ -152,11 +152,12 @@ def transpose(start, partner):
 
 
 @njit(parallel=True, **EXACT)
-def pair_constants(start, partner, r, m, k_n, beta):
+def pair_constants(start, partner, r, m, k_n, dt, omega0, step, beta):
     """What the force kernel needs of each listed pair between rebuilds: (first, reach, eta_n).
 
     first: the pair's first grain i; reach = r_i + r_j [d]; eta_n the dashpot from the effective
-    mass m_i m_j / (m_i + m_j) [m sqrt(g/d)] (grains.dem.contacts.normal_damping).
+    mass m_i m_j / (m_i + m_j) at time step dt [m sqrt(g/d)] (grains.dem.contacts.normal_damping,
+    its table omega0, step, beta).
     """
     n = start.shape[0] - 1
     first = np.empty(partner.shape[0], np.int64)
@@ -167,7 +168,7 @@ def pair_constants(start, partner, r, m, k_n, beta):
             j = partner[p]
             first[p] = i
             reach[p] = r[i] + r[j]
-            eta[p] = normal_damping(k_n, m[i] * m[j] / (m[i] + m[j]), beta)
+            eta[p] = normal_damping(k_n, m[i] * m[j] / (m[i] + m[j]), dt, omega0, step, beta)
     return first, reach, eta
 
 

@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from grains.dem.restitution import contact_masses, continuous_damping_ratio, discrete_damping_ratio
 from grains.errors import ConfigError
 
 
@@ -25,12 +26,6 @@ def _number(name: str, value) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
         raise ConfigError(f"{name} = {value!r}: must be a finite number")
     return float(value)
-
-
-def restitution_log_factor(e: float) -> float:
-    """beta = -ln(e) / sqrt(pi^2 + ln(e)^2), so that eta_n = 2 beta sqrt(m_eff k_n)  [1]."""
-    ln_e = math.log(e)
-    return -ln_e / math.sqrt(math.pi**2 + ln_e**2)
 
 
 @dataclass(frozen=True)
@@ -64,13 +59,14 @@ class ContactParams:
         return self.k_n * 2.0 / 7.0 if self.k_t is None else float(self.k_t)
 
     def normal_damping(self, m_eff: float) -> float:
-        """eta_n = 2 beta sqrt(m_eff k_n) giving restitution e to a contact of effective mass m_eff
-        [m sqrt(g/d)]; m_eff [m]."""
-        return 2.0 * restitution_log_factor(self.e) * math.sqrt(m_eff * self.k_n)
+        """eta_n = 2 beta sqrt(m_eff k_n) with which the damped spring, integrated exactly, rebounds
+        with e from a contact of effective mass m_eff [m sqrt(g/d)]; m_eff [m]. The engine applies the
+        damping of its time step instead (grains.dem.restitution), of which this is the dt -> 0 limit."""
+        return 2.0 * continuous_damping_ratio(self.e) * math.sqrt(m_eff * self.k_n)
 
     def collision_time(self, m_eff: float) -> float:
         """Duration of a binary collision of the damped linear spring, pi / sqrt(k/m - (eta/2m)^2)
-        [sqrt(d/g)]; m_eff [m]."""
+        [sqrt(d/g)], the continuous law's; m_eff [m]."""
         eta = self.normal_damping(m_eff)
         return math.pi / math.sqrt(self.k_n / m_eff - (eta / (2.0 * m_eff)) ** 2)
 
@@ -270,18 +266,26 @@ def verlet_stability_limit(omega: float, beta: float) -> float:
     return 2.0 * (math.sqrt(1.0 + beta**2) - beta) / omega
 
 
-def stability_limit(contact: ContactParams, grains: GrainParams) -> tuple[float, str]:
-    """The stability limit of the stiffest, lightest contact, two grains of diameter d_min
-    (m_eff = d_min^3 / 2; a wall contact has m_eff = m, twice as heavy) [sqrt(d/g)], and which
-    spring sets it.
+def applied_damping_ratio(contact: ContactParams, m_eff: float, dt: float) -> float:
+    """The damping ratio the engine applies to a contact of effective mass m_eff [m] at time step dt
+    [sqrt(d/g)] (grains.dem.restitution.discrete_damping_ratio) [1]. ValueError where dt is so large
+    that no oscillating step map rebounds with e."""
+    return discrete_damping_ratio(contact.e, math.sqrt(contact.k_n / m_eff) * dt)
 
-    Normal spring: omega_n = sqrt(k_n / m_eff), damping ratio beta(e). Tangential spring, stuck:
-    the contact point has effective mass 2/7 m_eff once the spins are counted, so
-    omega_t = sqrt(7 k_t / (2 m_eff)) (= omega_n for k_t = 2/7 k_n) and the damping ratio is
-    7/2 damping_t beta omega_n / omega_t. The smaller of the two limits is returned.
+
+def stability_limit(contact: ContactParams, grains: GrainParams, dt: float) -> tuple[float, str]:
+    """The stability limit of the stiffest, lightest contact, two grains of diameter d_min
+    (m_eff = d_min^3 / 2; a wall contact has m_eff = m, twice as heavy) [sqrt(d/g)], with the damping
+    the engine applies at time step dt [sqrt(d/g)], and which spring sets it.
+
+    Normal spring: omega_n = sqrt(k_n / m_eff), damping ratio beta_d(e, omega_n dt)
+    (:func:`applied_damping_ratio`). Tangential spring, stuck: the contact point has effective mass
+    2/7 m_eff once the spins are counted, so omega_t = sqrt(7 k_t / (2 m_eff)) (= omega_n for
+    k_t = 2/7 k_n) and the damping ratio is 7/2 damping_t beta_d omega_n / omega_t. The smaller of the
+    two limits is returned.
     """
-    m_eff = 0.5 * grains.d_min**3
-    beta = restitution_log_factor(contact.e)
+    m_eff, _ = contact_masses(grains.d_min, grains.d_max)
+    beta = applied_damping_ratio(contact, m_eff, dt)
     omega_n = math.sqrt(contact.k_n / m_eff)
     omega_t = math.sqrt(3.5 * contact.k_tangential / m_eff)
     normal = verlet_stability_limit(omega_n, beta)
@@ -291,30 +295,44 @@ def stability_limit(contact: ContactParams, grains: GrainParams) -> tuple[float,
 
 
 def largest_dt_fraction(contact: ContactParams, grains: GrainParams) -> float:
-    """The largest max_dt_fraction :func:`check_time_step` admits: 0.5 t_s / t_c, so that every
-    admitted dt is within half the stability limit t_s of the stiffest, lightest contact [1]."""
+    """The largest max_dt_fraction :func:`check_time_step` admits: f = 0.5 t_s(f t_c) / t_c, so that
+    every admitted dt is within half the stability limit t_s of the stiffest, lightest contact, with
+    the damping applied at that dt [1]. The applied damping changes t_s by a few percent at most, so
+    the fixed point is reached in a few iterations; it is returned 1e-9 below, inside the check."""
     t_c, _ = shortest_collision(contact, grains)
-    t_s, _ = stability_limit(contact, grains)
-    return 0.5 * t_s / t_c
+    fraction = 1e-3                          # from near the continuous damping, the dt -> 0 limit
+    for _ in range(50):
+        t_s, _ = stability_limit(contact, grains, fraction * t_c)
+        fraction, last = 0.5 * t_s / t_c, fraction
+        if abs(fraction - last) < 1e-12 * fraction:
+            break
+    return fraction * (1.0 - 1e-9)
 
 
 def check_time_step(numerics: NumericsParams, contact: ContactParams, grains: GrainParams) -> None:
     """Refuse a max_dt_fraction that would admit a dt beyond half the stability limit, then a
     dt > max_dt_fraction x the shortest collision time, naming the pair and both limits.
 
-    Every admitted dt is therefore at most half the stability limit of the stiffest, lightest
-    contact; for e = 0.86 and k_t = 2/7 k_n that bound is 0.29 t_c (0.32 t_c for e = 1, 0.038 t_c
-    for e = 1e-3, whose collisions last long compared with 1 / omega_n).
+    The stability limit t_s is that of the damping the engine applies at the largest admitted dt,
+    max_dt_fraction x t_c (:func:`stability_limit`). Every admitted dt is therefore at most half the
+    stability limit of the stiffest, lightest contact; for e = 0.86 and k_t = 2/7 k_n that bound is
+    0.29 t_c (0.32 t_c for e = 1, 0.04 t_c for e = 1e-3, whose collisions last long compared with
+    1 / omega_n).
     """
     t_c, pair = shortest_collision(contact, grains)
-    t_s, spring = stability_limit(contact, grains)
+    limit = numerics.max_dt_fraction * t_c
+    try:
+        t_s, spring = stability_limit(contact, grains, limit)
+    except ValueError as error:
+        raise ConfigError(f"dem.numerics.max_dt_fraction = {numerics.max_dt_fraction:g}: admits dt up to "
+                          f"{limit:.4g}, where no damping rebounds with dem.contact.e = {contact.e:g} ({error}); "
+                          f"must be <= {largest_dt_fraction(contact, grains):.4g}") from None
     law = f"k_n = {contact.k_n:g}, k_t = {contact.k_tangential:g}, e = {contact.e:g}, " \
           f"damping_t = {contact.damping_t:g}"
-    if numerics.max_dt_fraction * t_c > 0.5 * t_s:
+    if limit > 0.5 * t_s:
         raise ConfigError(f"dem.numerics.max_dt_fraction = {numerics.max_dt_fraction:g}: must be <= "
                           f"{largest_dt_fraction(contact, grains):.4g}, so that dt stays within half the stability limit "
                           f"{t_s:.4g} of {spring} (collision time {t_c:.4g}; {law})")
-    limit = numerics.max_dt_fraction * t_c
     if numerics.dt > limit:
         raise ConfigError(f"dem.numerics.dt = {numerics.dt:g}: must be <= {limit:.4g}, "
                           f"{numerics.max_dt_fraction:g} x the collision time {t_c:.4g} of {pair} "

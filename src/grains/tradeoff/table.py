@@ -3,9 +3,10 @@ figures show, and the statistical knob (README "Speed against accuracy").
 
 Quantities and how their error is measured (``QUANTITIES``):
 
-* e, t_c: a head-on collision of the two smallest grains (the stiffest, lightest pair) integrated
-  with the setting's dt and k_n (:mod:`grains.tradeoff.collision`), relative error against the closed
-  form of the damped spring: here the converged reference is exact.
+* e, t_c: head-on collisions of the two smallest grains (the stiffest, lightest pair) integrated
+  with the setting's dt and k_n at 64 entry phases (:mod:`grains.tradeoff.collision`), their means'
+  relative error against the closed form of the damped spring: here the converged reference is
+  exact. ``e_low``, ``e_high``: the smallest and largest rebound over the phases.
 * phi_bulk, Z_mean, overlap_mean, bottom_share: the packing at rest (:mod:`grains.analysis.static`),
   relative error against the knob's reference setting.
 * P_half: the unjamming threshold (:mod:`grains.analysis.threshold`) from short series at the
@@ -65,6 +66,8 @@ def _collision_values(cfg: dict) -> dict:
     hit = head_on(params.contact, params.numerics.dt, D=params.grains.d_min)
     return {
         "e": hit["e"],
+        "e_low": hit["e_low"],
+        "e_high": hit["e_high"],
         "t_c": hit["t_c"],
         "e_exact": hit["e_exact"],
         "t_c_exact": hit["t_c_exact"],
@@ -171,15 +174,16 @@ def _column_attrs(c: str) -> dict:
         return {**plain(QUANTITIES[c][0], QUANTITIES[c][1])}
     base = c.rsplit("_", 1)[0] if c.endswith(("_exact", "_low", "_high")) else None
     if base in QUANTITIES:
+        spread = base == "e"   # e_low, e_high: over the entry phases of the collision
         what = {
             "exact": "closed form",
-            "low": "lower bound of the interval",
-            "high": "upper bound of the interval",
+            "low": "smallest over entry phases" if spread else "lower bound of the interval",
+            "high": "largest over entry phases" if spread else "upper bound of the interval",
         }
         return plain(f"{QUANTITIES[base][0]}, {what[c.rsplit('_', 1)[1]]}", QUANTITIES[base][1])
     return {
         "phi_stats": plain("fraction of pulses that unjam at the statistics amplitude"),
-        "collision_steps": plain("time steps of the head-on collision"),
+        "collision_steps": plain("most time steps in contact of the head-on collisions"),
         "packing_cpu_s": plain("CPU time of the packing (rainfall and settling)", "s"),
         "packing_grain_steps": plain("grain-steps of the packing"),
         "pulses_cpu_s": plain("CPU time of the pulse series of the setting", "s"),
