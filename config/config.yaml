@@ -28,6 +28,7 @@ pulses:
   motion: 0.01
   min_off: 1.0
   rest: {max_speed: 5.0e-2, ke_per_grain: 1.0e-6, hold: 10, max_time: 60.0}   # still for 10 frames, 0.2 sqrt(d/g)
+  rest_on: {enabled: false}   # skip the force-on phase once at rest under the force (docs/pulses.md)
   unjam: {distance: 1.0, count: 2}
   plane: {cell: 1.0, half_width: 0.5}
 single:

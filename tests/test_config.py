@@ -38,7 +38,7 @@ def test_unknown_key_lists_the_keys_allowed_there_and_not_the_section():
     cfg = default()
     cfg["pulses"]["T_onn"] = 2.0
     text = _refused(cfg, "1 error in the config", "pulses.T_onn = 2.0: unknown key; allowed in pulses: seed, T_on, "
-                    "frame, motion, min_off, rest, unjam, plane")
+                    "frame, motion, min_off, rest, rest_on, unjam, plane")
     assert "hold" not in text and "0.05" not in text  # the section's values (defaults filled) are not shown
 
 

@@ -116,6 +116,21 @@ properties:
           hold: {type: integer, minimum: 1, default: 10, description: "consecutive frames that must pass, >= 1"}
           max_time: {type: number, exclusiveMinimum: 0, default: 60.0, description: "give up this long after switch-off [sqrt(d/g)], > 0"}
           max_force: {type: [number, "null"], exclusiveMinimum: 0, default: null, description: "largest net force on a grain at rest [m g], > 0; null: not tested"}
+      rest_on:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: >-
+          rest test under the force, at every frame of the force-on phase, translational motion and
+          static equilibrium: once it has held for `hold` frames, the rest of the force-on phase is not
+          integrated (the clock jumps to switch-off, the frames left count V_f = 0); stricter than
+          pulses.rest on every threshold (checked); off by default (docs/pulses.md)
+        properties:
+          enabled: {type: boolean, default: false, description: "skip the rest of the force-on phase once the test holds; false: every step of T_on is integrated"}
+          max_speed: {type: number, exclusiveMinimum: 0, default: 1.0e-2, description: "largest translational speed [sqrt(g d)], > 0, at most pulses.rest.max_speed"}
+          ke_per_grain: {type: number, exclusiveMinimum: 0, default: 1.0e-7, description: "mean translational kinetic energy per grain [m g d], > 0, at most pulses.rest.ke_per_grain"}
+          max_force: {type: number, exclusiveMinimum: 0, default: 0.1, description: "largest net force on a grain, focused force included [m g], > 0 (static equilibrium under the force), at most pulses.rest.max_force where that is set"}
+          hold: {type: integer, minimum: 1, default: 25, description: "consecutive frames that must pass, at least pulses.rest.hold and fewer than the frames of T_on"}
       unjam:
         type: object
         additionalProperties: false

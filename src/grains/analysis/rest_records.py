@@ -4,7 +4,8 @@ Written by the pulse protocols (grains.pulses) after each pulse, read back by th
 states (grains.analysis.series), by a resumed series (grains.pulses.checkpoint) and by the viewers
 (grains.export). This module is the only one that knows the layout:
 
-* per pulse: V, V_f_max (over V_tot), n_moved, unjammed, off_time, t_rest (the scalars: ``summary``);
+* per pulse: V, V_f_max (over V_tot), n_moved, unjammed, off_time, skipped_time, t_rest (the scalars:
+  ``summary``);
 * per pulse and grain: x_rest, v_rest, stress (Voigt order xx yy zz yz xz xy, symmetrized
   Love-Weber stress, compression positive [m g / d^2]), Z (grain-grain contacts);
 * the grain-grain contacts of every rest state, pulse after pulse, along ``rest_contact``
@@ -26,7 +27,7 @@ from grains.io import plain, reduced
 VOIGT = ((0, 0), (1, 1), (2, 2), (1, 2), (0, 2), (0, 1))
 VOIGT_NAMES = ("xx", "yy", "zz", "yz", "xz", "xy")
 CONTACT = "rest_contact"   # contacts of all rest states, pulse after pulse (n_contacts per pulse)
-SCALARS = ("V", "V_f_max", "n_moved", "unjammed", "off_time")
+SCALARS = ("V", "V_f_max", "n_moved", "unjammed", "off_time", "skipped_time")
 _RAGGED = ("contact_i", "contact_j", "f_n")
 
 
@@ -67,6 +68,9 @@ def records_dataset(records: list[dict], P_DEM: np.ndarray, V_tot: float) -> xr.
                         plain("grains moved farther than the unjamming distance between rest states")),
             "unjammed": ("pulse", col["unjammed"].astype("i1"), unjammed_flag()),
             "off_time": ("pulse", col["off_time"], reduced("time from switch-off to rest", units.TIME)),
+            "skipped_time": ("pulse", col["skipped_time"],
+                             reduced("force-on time not integrated, at rest under the force (pulses.rest_on)",
+                                     units.TIME)),
             "t_rest": ("pulse", col["t"], reduced("simulated time at the rest state after the pulse", units.TIME)),
             "x_rest": (("pulse", "grain", "component"), col["x"], reduced("grain centre at rest after the pulse",
                                                                           units.LENGTH)),
@@ -102,7 +106,8 @@ def records_from(ds: xr.Dataset) -> list[dict]:
         p = ds.isel(pulse=k)
         i, j, f_n = rest_contacts(ds, k)
         out.append({"V": float(p.V) * V_tot, "V_f_max": float(p.V_f_max) * V_tot, "n_moved": int(p.n_moved),
-                    "unjammed": bool(p.unjammed), "off_time": float(p.off_time), "t": float(p.t_rest),
+                    "unjammed": bool(p.unjammed), "off_time": float(p.off_time),
+                    "skipped_time": float(p.skipped_time), "t": float(p.t_rest),
                     "x": p.x_rest.values, "v": p.v_rest.values, "stress": p.stress.values, "Z": p.Z.values,
                     "contact_i": i, "contact_j": j, "f_n": f_n})
     return out

@@ -26,7 +26,8 @@ def pulse_series(packing: xr.Dataset, dem: dict, pulses: dict, P_DEM, threads: i
     """Pulses of amplitudes P_DEM (one per pulse) from a packing at rest.
 
     Returns (summary, rest, last): per-pulse scalars (V, unjammed, ...), with the cost of the pulses
-    run by this call (grain-steps, steps, rebuilds, wall and CPU seconds) in ``summary.attrs["cost"]``;
+    run by this call (grain-steps, steps, rebuilds, wall and CPU seconds, and skipped_steps: the steps
+    not integrated at rest under the force) in ``summary.attrs["cost"]``;
     per-pulse rest states (grains.analysis.rest_records); the full restart state after the last pulse.
     ``checkpoint_dir``: where the resumable checkpoint lives (created, resumed from, removed at the end).
     ``after_pulse(k)`` is called after pulse k is checkpointed (tests use it to interrupt a run).
@@ -40,23 +41,26 @@ def pulse_series(packing: xr.Dataset, dem: dict, pulses: dict, P_DEM, threads: i
     V_tot = float(np.sum(units.grain_volume(start.radius)))
     wall0, done0 = time.perf_counter(), len(records)
     cost = {"grain_steps": 0, "steps": 0, "rebuilds": 0, "wall_s": 0.0, "cpu_s": 0.0}
+    skipped_steps = 0
     for k in range(len(records), n):
         sim = Simulation(params, state, threads=threads)
         out = run_pulse(sim, P_DEM[k], proto)
         state = sim.state()
         cost = {key: cost[key] + sim.cost[key] for key in cost}
+        skipped_steps += out["skipped_steps"]
         records.append(rest_records.record(out, sim.t, state, params))
         checkpoint.save(checkpoint_dir, state, rest_records.records_dataset(records, P_DEM, V_tot))
         wall = time.perf_counter() - wall0
         eta = wall / (k + 1 - done0) * (n - k - 1)
         LOG.info("pulse %d of %d: P_DEM = %g, V/V_tot = %.3g, unjammed %s (%d grains moved > d), at rest %.2f "
-                 "after switch-off; t = %.2f; wall %.0f s, ETA %.0f s; %.3g grain-steps/s", k + 1, n, P_DEM[k],
-                 out["V"] / V_tot, out["unjammed"], out["n_moved"], out["off_time"], sim.t, wall, eta,
-                 sim.cost_summary()["grain_steps_per_s"])
+                 "after switch-off, %.2f of the force-on phase skipped at rest; t = %.2f; wall %.0f s, ETA %.0f s; "
+                 "%.3g grain-steps/s", k + 1, n, P_DEM[k], out["V"] / V_tot, out["unjammed"], out["n_moved"],
+                 out["off_time"], out["skipped_time"], sim.t, wall, eta, sim.cost_summary()["grain_steps_per_s"])
         if after_pulse is not None:
             after_pulse(k + 1)
     summary, rest = rest_records.split(rest_records.records_dataset(records, P_DEM, V_tot))
-    summary.attrs["cost"] = io.canonical_json({**cost, "pulses_run": n - done0, "threads": threads})
+    summary.attrs["cost"] = io.canonical_json({**cost, "skipped_steps": skipped_steps, "pulses_run": n - done0,
+                                               "threads": threads})
     rest["x_initial"] = (("grain", "component"), start.x.copy(), reduced("grain centre before the first pulse",
                                                                          units.LENGTH))
     rest["radius"] = ("grain", start.radius, reduced("grain radius", units.LENGTH))

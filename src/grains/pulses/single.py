@@ -46,8 +46,12 @@ def single_pulse(packing: xr.Dataset, dem: dict, pulses: dict, P_DEM: float, thr
     ds["V"] = ((), out["V"] / V_tot, plain("fluidized volume averaged over the force-on phase, V / V_tot"))
     ds["unjammed"] = ((), np.int8(out["unjammed"]), unjammed_flag())
     ds["n_moved"] = ((), out["n_moved"], plain("grains moved farther than the unjamming distance"))
+    ds["skipped_time"] = ((), out["skipped_time"], reduced(
+        "force-on time not integrated, at rest under the force (pulses.rest_on): its frames count V_f = 0",
+        units.TIME))
     ds.attrs.update(io.provenance({"dem": dem, "pulses": pulses, "P_DEM": P_DEM}, threads=threads,
-                                  title="Single pulse, time resolved", extra={"cost": sim.cost_summary()}))
+                                  title="Single pulse, time resolved",
+                                  extra={"cost": {**sim.cost_summary(), "skipped_steps": out["skipped_steps"]}}))
     return ds
 
 

@@ -56,6 +56,7 @@ def series_stage(
         {
             "unjammed": summary.unjammed,
             "V": summary.V,
+            "skipped_time": summary.skipped_time,
             "C": (
                 "pair",
                 successive_correlation(Pi),

@@ -16,6 +16,7 @@ pulses:
   T_on: 0.5
   min_off: 0.5
   rest: {max_speed: 5.0e-2, ke_per_grain: 1.0e-5, max_time: 30.0}
+  rest_on: {enabled: false}   # every step of T_on integrated: the tests compare with that protocol
 single:
   cases: {weak: 1.0, strong: 3.0}
 series:
