@@ -67,8 +67,9 @@ tradeoff:
     rest: {values: [3.0e-2, 5.0e-3], reference: 5.0e-3}        # below ~3e-3 a rattler never stops
     T_on: {values: [1.0, 4.0], reference: 4.0}
     pulse_rest: {values: [1.0e-1, 2.0e-2], reference: 2.0e-2}
+    rest_on: {values: [1.0e-2, 3.0e-2], reference: 0.0}       # the skip on; 0: off, as the config
   pulses:
-    knobs: [seed, dt, n, L_x, T_on, pulse_rest]
+    knobs: [seed, dt, n, L_x, T_on, pulse_rest, rest_on]
     amplitudes: {a500: 5.0, a575: 5.75, a650: 6.5, a725: 7.25, a800: 8.0}
     n_pulses: 5
     stats: a575

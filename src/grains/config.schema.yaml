@@ -328,7 +328,7 @@ properties:
         type: object
         additionalProperties: false
         minProperties: 1
-        description: "knob: {values, reference}; knobs seed, dt, k_n, n, L_x, skin, rest, T_on, pulse_rest (src/grains/tradeoff/knobs.py)"
+        description: "knob: {values, reference}; knobs seed, dt, k_n, n, L_x, skin, rest, T_on, pulse_rest, rest_on (src/grains/tradeoff/knobs.py)"
         patternProperties:
           "^(seed|dt|k_n|n|L_x|skin|rest|T_on|pulse_rest)$":
             type: object
@@ -339,6 +339,15 @@ properties:
                        description: "values of the knob, > 0, in its unit"}
               reference: {type: number, exclusiveMinimum: 0,
                           description: "the converged value errors are measured against: one of values or the config's own"}
+          "^rest_on$":
+            type: object
+            additionalProperties: false
+            required: [values, reference]
+            properties:
+              values: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0},
+                       description: "pulses.rest_on.max_speed of each setting, the test on [sqrt(g d)], > 0"}
+              reference: {type: number, minimum: 0,
+                          description: "one of values, or the config's own: its pulses.rest_on.max_speed, or 0 where the config has the test off (no packing is that still: nothing is skipped)"}
       pulses:
         type: object
         additionalProperties: false
@@ -347,7 +356,7 @@ properties:
           knobs:
             type: array
             default: []
-            items: {enum: [seed, dt, k_n, n, L_x, skin, rest, T_on, pulse_rest]}
+            items: {enum: [seed, dt, k_n, n, L_x, skin, rest, T_on, pulse_rest, rest_on]}
             description: "knobs whose settings also run pulse series (each must be in tradeoff.knobs)"
           amplitudes:
             type: object

@@ -56,6 +56,20 @@ def test_rest_knob_scales_the_energy_threshold_with_the_speed_squared():
     assert rest["ke_per_grain"] / ref["ke_per_grain"] == pytest.approx((2.5e-3 / ref["max_speed"]) ** 2)
 
 
+def test_rest_on_knob_turns_the_skip_on_and_its_reference_is_the_config_with_it_off():
+    """rest_on: the value is pulses.rest_on.max_speed with the test on, ke_per_grain scaled with its
+    square (net force and hold as configured); the config has the test off, its value 0, so the
+    reference 0 is the base setting."""
+    cfg = knobs.turned(DEFAULT, "rest_on", 5.0e-3)
+    on, ref = cfg["pulses"]["rest_on"], DEFAULT["pulses"]["rest_on"]
+    assert on["enabled"] and not ref["enabled"] and on["max_speed"] == 5.0e-3
+    assert on["ke_per_grain"] / ref["ke_per_grain"] == pytest.approx((5.0e-3 / ref["max_speed"]) ** 2)
+    assert (on["max_force"], on["hold"]) == (ref["max_force"], ref["hold"])
+    assert knobs.reference_value(DEFAULT, "rest_on") == 0.0
+    assert knobs.reference_setting(DEFAULT["tradeoff"], "rest_on", DEFAULT) == knobs.BASE
+    assert knobs.packing_setting("rest_on0", DEFAULT["tradeoff"]) == knobs.BASE  # pulses only
+
+
 def test_turning_a_knob_leaves_the_config_untouched():
     before = copy.deepcopy(DEFAULT)
     for name in knobs.settings(DEFAULT["tradeoff"]):
@@ -113,6 +127,10 @@ def _with(change):
             r"setting dt0 .*dem.numerics.dt = 0.01: must be <=",
         ),
         (lambda t: t["knobs"].update(viscosity={"values": [1.0], "reference": 1.0}), r"tradeoff.knobs"),
+        (  # a test under the force looser than the one after switch-off (5e-2 sqrt(g d))
+            lambda t: t["knobs"]["rest_on"].update(values=[1.0e-1]),
+            r"setting rest_on0 .*pulses.rest_on.max_speed = 0.1: must be <= pulses.rest.max_speed = 0.05",
+        ),
     ],
 )
 def test_bad_study_configs_are_refused_before_any_run(change, match):

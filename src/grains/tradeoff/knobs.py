@@ -23,6 +23,10 @@ itself. What each knob changes, in reduced units:
 * ``T_on`` [sqrt(d/g)]: the force-on duration of a pulse.
 * ``pulse_rest`` [sqrt(g d)]: the largest speed at rest between pulses (``pulses.rest.max_speed``),
   ``ke_per_grain`` scaled with its square.
+* ``rest_on`` [sqrt(g d)]: the rest test under the force turned on (``pulses.rest_on``, the rest of the
+  force-on phase skipped once it holds), with this largest speed, ``ke_per_grain`` scaled with its
+  square, the net force and the hold as configured. The config's own value is 0 where it has the
+  test off: the limit in which no packing is still enough, i.e. nothing is skipped.
 """
 
 from __future__ import annotations
@@ -35,7 +39,7 @@ from grains.dem.params import largest_dt_fraction as params_largest_dt_fraction
 from grains.errors import ConfigError
 
 PACKING_KNOBS = ("seed", "dt", "k_n", "n", "L_x", "skin", "rest")
-PULSE_ONLY_KNOBS = ("T_on", "pulse_rest")
+PULSE_ONLY_KNOBS = ("T_on", "pulse_rest", "rest_on")
 KNOBS = PACKING_KNOBS + PULSE_ONLY_KNOBS
 UNITS = {
     "seed": "1",
@@ -47,6 +51,7 @@ UNITS = {
     "rest": "sqrt(g d)",
     "T_on": "sqrt(d/g)",
     "pulse_rest": "sqrt(g d)",
+    "rest_on": "sqrt(g d)",
 }
 BASE = "base"
 
@@ -65,6 +70,7 @@ def reference_value(config: dict, knob: str) -> float:
             "rest": lambda: packing["rest"]["max_speed"],
             "T_on": lambda: pulses["T_on"],
             "pulse_rest": lambda: pulses["rest"]["max_speed"],
+            "rest_on": lambda: pulses["rest_on"]["max_speed"] if pulses["rest_on"]["enabled"] else 0.0,
         }[knob]()
     )
 
@@ -124,6 +130,8 @@ def turned(config: dict, knob: str, value: float, open_dt_fraction: float = 0.3)
         out["pulses"]["T_on"] = float(value)
     elif knob == "pulse_rest":
         out["pulses"]["rest"] = _scaled_rest(out["pulses"]["rest"], float(value))
+    elif knob == "rest_on":
+        out["pulses"]["rest_on"] = {**_scaled_rest(out["pulses"]["rest_on"], float(value)), "enabled": True}
     return out
 
 
