@@ -8,9 +8,11 @@ equilibrium to 1e-4 m g); pushed by P_DEM = 1.5 it is at rest under the force (t
 """
 
 import dataclasses
+import json
 
 import numpy as np
 import pytest
+import xarray as xr
 
 from grains import config as grains_config
 from grains.analysis import fluidized
@@ -18,6 +20,7 @@ from grains.dem.integrate import Simulation
 from grains.dem.rest import settle
 from grains.errors import ConfigError
 from grains.pulses.protocol import PulseProtocol, amplitude_force, run_pulse
+from grains.pulses.series import pulse_series
 from tests.workflow.tiny import ROOT
 
 PULSES = {"T_on": 4.0, "min_off": 0.3, "rest": {"max_speed": 5.0e-2, "ke_per_grain": 1.0e-5, "max_time": 30.0}}
@@ -84,6 +87,34 @@ def test_a_packing_at_rest_under_the_force_skips_the_rest_of_the_on_phase(settle
     # (measured 1.1e-4 d; 2.46 of the 4 sqrt(d/g) are skipped)
     assert not skip["unjammed"] and not full["unjammed"]
     assert np.abs(sim_skip.x - sim_full.x).max() < proto.motion
+
+
+class Interrupt(Exception):
+    pass
+
+
+def test_a_killed_series_with_skips_resumes_bit_identical(settled, tmp_path):
+    """The skip moves the clock and step count, which the checkpoint's restart state carries: a series of
+    3 pulses (the first two skip 2.5 sqrt(d/g)), killed after pulse 2 and rerun, ends with the same bits
+    as one that never stopped (no tolerance; cost aside); the cost counts the skipped steps."""
+    dem = {"grains": {"n": 250}, "box": {"L_x": 6.0, "L_y": 6.0, "L_z": 16.0}}   # the settled packing's scene
+    pulses = {**PULSES, "rest_on": {"enabled": True}}
+    packing, P = settled.state().to_dataset(), [1.5, 1.5, 1.5]
+    ref = pulse_series(packing, dem, pulses, P, threads=1)
+
+    def kill(k):
+        if k == 2:
+            raise Interrupt
+
+    with pytest.raises(Interrupt):
+        pulse_series(packing, dem, pulses, P, threads=1, checkpoint_dir=tmp_path / "ck", after_pulse=kill)
+    resumed = pulse_series(packing, dem, pulses, P, threads=1, checkpoint_dir=tmp_path / "ck")
+    assert np.all(ref[0].skipped_time.values[:2] > 0)   # pulses 1 and 2, through the checkpoint, skip
+    assert json.loads(ref[0].attrs["cost"])["skipped_steps"] == round(
+        float(ref[0].skipped_time.sum()) / settled.params.numerics.dt)
+    for a, b in zip(ref, resumed):
+        a.attrs.pop("cost", None), b.attrs.pop("cost", None)  # wall and CPU seconds differ by nature
+        xr.testing.assert_identical(a, b)
 
 
 def _contact_forces(state) -> dict:
