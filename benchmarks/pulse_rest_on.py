@@ -72,7 +72,8 @@ def pulse(params, proto, state, P_DEM):
 def map_statistics(records, P_DEM, radius, dem, maps_cfg):
     """C of every pair of successive rest states and dPi of every cell and pair, of one packing's series."""
     V_tot = float(np.sum(units.grain_volume(radius)))
-    summary, rest = rest_records.split(rest_records.records_dataset(records, np.full(len(records), P_DEM), V_tot))
+    P = np.full(len(records), P_DEM)
+    summary, rest = rest_records.split(rest_records.records_dataset(records, P, V_tot))
     rest["radius"] = ("grain", radius)
     Pi = series_analysis.stress_maps_stage(rest, summary, dem, maps_cfg).Pi.values
     return successive_correlation(Pi), increments(Pi).ravel()
@@ -91,13 +92,13 @@ def report(name, rows, C, dPi, V_tot, proto):
           f"last force-on frame with V_f > 0 at t = {np.median(col['t_last_moving_on']):.3g} (median, "
           f"T_on = {proto.T_on:g})")
     skipped = col["skipped_time"]
-    print(f"skipped force-on time: mean {skipped.mean():.3g} sqrt(d/g) ({skipped.mean() / proto.T_on:.1%} of T_on), "
-          f"in {np.count_nonzero(skipped)} of {n} pulses")
+    print(f"skipped force-on time: mean {skipped.mean():.3g} sqrt(d/g) ({skipped.mean() / proto.T_on:.1%} of "
+          f"T_on), in {np.count_nonzero(skipped)} of {n} pulses")
     for label, mask in (("jammed", ~unj), ("unjamming", unj), ("all", np.ones(n, bool))):
         if mask.any():
             print(f"  {label:9s} ({mask.sum():2d}): CPU {col['cpu_s'][mask].mean():.3f} s/pulse, integrated "
-                  f"{col['steps'][mask].mean():.0f} steps/pulse, skipped {col['skipped_steps'][mask].mean():.0f}, "
-                  f"skipped time {skipped[mask].mean():.3g}")
+                  f"{col['steps'][mask].mean():.0f} steps/pulse, skipped "
+                  f"{col['skipped_steps'][mask].mean():.0f}, skipped time {skipped[mask].mean():.3g}")
     C_sd = np.std(C, ddof=1) if C.size > 1 else np.nan
     print(f"<C> = {np.mean(C):.4f} over {C.size} pairs (sd {C_sd:.3g}); sd(dPi) = "
           f"{np.std(dPi, ddof=1):.4g} m g/d^2 over {dPi.size} cells x pairs")
@@ -115,14 +116,15 @@ def main():
     cfg = grains_config.load(*args.config)
     params = DEMParams.from_dict(cfg["dem"])
     pulses = protocol_section(cfg["pulses"])
-    protos = {name: PulseProtocol.from_dict({**pulses, "rest_on": {**pulses["rest_on"], "enabled": name == "on"}})
+    protos = {name: PulseProtocol.from_dict({**pulses,
+                                             "rest_on": {**pulses["rest_on"], "enabled": name == "on"}})
               for name in SETTINGS}
     rev = subprocess.run(["git", "-C", str(ROOT), "describe", "--always", "--dirty"], check=False,
                          capture_output=True, text=True).stdout.strip()
     print(f"{datetime.datetime.now():%Y-%m-%d %H:%M}, commit {rev}, {machine()}")
-    print(f"config {' + '.join(args.config)}: {cfg['dem']['grains']['n']} grains, T_on = {protos['on'].T_on:g}, "
-          f"P_DEM = {args.P_DEM:g}, {args.pulses} pulses per packing and setting, packings "
-          f"{[str(p) for p in args.packings]}; the test under the force: {protos['on'].rest_on}")
+    print(f"config {' + '.join(args.config)}: {cfg['dem']['grains']['n']} grains, "
+          f"T_on = {protos['on'].T_on:g}, P_DEM = {args.P_DEM:g}, {args.pulses} pulses per packing and "
+          f"setting, packings {[str(p) for p in args.packings]}; the test under the force: {protos['on'].rest_on}")
 
     rows = {name: [] for name in SETTINGS}
     C = {name: [] for name in SETTINGS}
@@ -141,21 +143,22 @@ def main():
                 records[name].append(record)
             same = same and np.array_equal(state["off"].x, state["on"].x)
             identical += same
+            last = {name: rows[name][-1] for name in SETTINGS}
             print(f"  {path.name} pulse {k + 1}: " + "; ".join(
-                f"{name} unjammed {int(rows[name][-1]['unjammed'])} skipped {rows[name][-1]['skipped_time']:.2f} "
-                f"CPU {rows[name][-1]['cpu_s']:.2f} s" for name in SETTINGS) + f"; wall {time.perf_counter() - wall0:.0f} s",
-                flush=True)
+                f"{name} unjammed {int(r['unjammed'])} skipped {r['skipped_time']:.2f} CPU {r['cpu_s']:.2f} s"
+                for name, r in last.items()) + f"; wall {time.perf_counter() - wall0:.0f} s", flush=True)
         for name in SETTINGS:
             c, d = map_statistics(records[name], args.P_DEM, start.radius, cfg["dem"], cfg["stress"]["maps"])
             C[name].append(c)
             dPi[name].append(d)
     V_tot = float(np.sum(units.grain_volume(start.radius)))
-    cols = {name: report(name, rows[name], np.concatenate(C[name]), np.concatenate(dPi[name]), V_tot, protos[name])
-            for name in SETTINGS}
+    cols = {name: report(name, rows[name], np.concatenate(C[name]), np.concatenate(dPi[name]), V_tot,
+                         protos[name]) for name in SETTINGS}
     print(f"\npulses bit-identical between the settings (until the first skip of a packing): {identical} of "
           f"{len(rows['on'])}")
-    print(f"CPU per pulse, on / off: {cols['on']['cpu_s'].mean() / cols['off']['cpu_s'].mean():.3f}; integrated "
-          f"steps, on / off: {cols['on']['steps'].sum() / cols['off']['steps'].sum():.3f}")
+    cpu = cols["on"]["cpu_s"].mean() / cols["off"]["cpu_s"].mean()
+    steps = cols["on"]["steps"].sum() / cols["off"]["steps"].sum()
+    print(f"CPU per pulse, on / off: {cpu:.3f}; integrated steps, on / off: {steps:.3f}")
 
 
 if __name__ == "__main__":

@@ -58,7 +58,7 @@ class PulseProtocol:
         """From the ``pulses`` config section (keys it leaves out take the schema's defaults); the rest
         checks run at every frame. The packing seed, which names files, is ignored."""
         p = schema.with_defaults({k: v for k, v in d.items() if k != "seed"}, "pulses")
-        on = {k: v for k, v in p["rest_on"].items() if k != "enabled"}
+        on = {k: v for k, v in p["rest_on"].items() if k != "enabled"}   # max_time T_on: never reached
         return cls(T_on=p["T_on"], frame=p["frame"], motion=p["motion"], min_off=p["min_off"],
                    rest=RestCriterion(**p["rest"], check_every=p["frame"]),
                    unjam_distance=p["unjam"]["distance"], unjam_count=p["unjam"]["count"],
@@ -86,14 +86,14 @@ class PulseProtocol:
             problems.append("pulses.rest_on.max_force = None: must be a number > 0 [m g] (rest under the "
                             "force is static equilibrium: the largest net force on a grain is tested)")
         elif off.max_force is not None and on.max_force > off.max_force:
-            problems.append(f"pulses.rest_on.max_force = {on.max_force!r}: must be <= pulses.rest.max_force = "
-                            f"{off.max_force!r}{stricter}")
+            problems.append(f"pulses.rest_on.max_force = {on.max_force!r}: must be <= "
+                            f"pulses.rest.max_force = {off.max_force!r}{stricter}")
         if on.hold < off.hold:
             problems.append(f"pulses.rest_on.hold = {on.hold!r}: must be >= pulses.rest.hold = {off.hold!r}"
                             f"{stricter}")
         if on.hold >= self.on_frames:
-            problems.append(f"pulses.rest_on.hold = {on.hold!r}: must be fewer than the {self.on_frames} frames "
-                            f"of pulses.T_on = {self.T_on!r} (else nothing is ever skipped)")
+            problems.append(f"pulses.rest_on.hold = {on.hold!r}: must be fewer than the {self.on_frames} "
+                            f"frames of pulses.T_on = {self.T_on!r} (else nothing is ever skipped)")
         if problems:
             raise ConfigError("; ".join(problems))
 

@@ -53,14 +53,15 @@ def pulse_series(packing: xr.Dataset, dem: dict, pulses: dict, P_DEM, threads: i
         wall = time.perf_counter() - wall0
         eta = wall / (k + 1 - done0) * (n - k - 1)
         LOG.info("pulse %d of %d: P_DEM = %g, V/V_tot = %.3g, unjammed %s (%d grains moved > d), at rest %.2f "
-                 "after switch-off, %.2f of the force-on phase skipped at rest; t = %.2f; wall %.0f s, ETA %.0f s; "
-                 "%.3g grain-steps/s", k + 1, n, P_DEM[k], out["V"] / V_tot, out["unjammed"], out["n_moved"],
-                 out["off_time"], out["skipped_time"], sim.t, wall, eta, sim.cost_summary()["grain_steps_per_s"])
+                 "after switch-off, %.2f of the force-on phase skipped at rest; t = %.2f; wall %.0f s, "
+                 "ETA %.0f s; %.3g grain-steps/s", k + 1, n, P_DEM[k], out["V"] / V_tot, out["unjammed"],
+                 out["n_moved"], out["off_time"], out["skipped_time"], sim.t, wall, eta,
+                 sim.cost_summary()["grain_steps_per_s"])
         if after_pulse is not None:
             after_pulse(k + 1)
     summary, rest = rest_records.split(rest_records.records_dataset(records, P_DEM, V_tot))
-    summary.attrs["cost"] = io.canonical_json({**cost, "skipped_steps": skipped_steps, "pulses_run": n - done0,
-                                               "threads": threads})
+    summary.attrs["cost"] = io.canonical_json({**cost, "skipped_steps": skipped_steps,
+                                               "pulses_run": n - done0, "threads": threads})
     rest["x_initial"] = (("grain", "component"), start.x.copy(), reduced("grain centre before the first pulse",
                                                                          units.LENGTH))
     rest["radius"] = ("grain", start.radius, reduced("grain radius", units.LENGTH))

@@ -49,9 +49,9 @@ def single_pulse(packing: xr.Dataset, dem: dict, pulses: dict, P_DEM: float, thr
     ds["skipped_time"] = ((), out["skipped_time"], reduced(
         "force-on time not integrated, at rest under the force (pulses.rest_on): its frames count V_f = 0",
         units.TIME))
+    cost = {**sim.cost_summary(), "skipped_steps": out["skipped_steps"]}
     ds.attrs.update(io.provenance({"dem": dem, "pulses": pulses, "P_DEM": P_DEM}, threads=threads,
-                                  title="Single pulse, time resolved",
-                                  extra={"cost": {**sim.cost_summary(), "skipped_steps": out["skipped_steps"]}}))
+                                  title="Single pulse, time resolved", extra={"cost": cost}))
     return ds
 
 
