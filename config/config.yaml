@@ -28,6 +28,7 @@ pulses:
   motion: 0.01
   min_off: 1.0
   rest: {max_speed: 5.0e-2, ke_per_grain: 1.0e-6, hold: 10, max_time: 60.0}   # still for 10 frames, 0.2 sqrt(d/g)
+  rest_on: {enabled: false}   # skip the force-on phase once at rest under the force (docs/pulses.md)
   unjam: {distance: 1.0, count: 2}
   plane: {cell: 1.0, half_width: 0.5}
 single:
@@ -66,8 +67,9 @@ tradeoff:
     rest: {values: [3.0e-2, 5.0e-3], reference: 5.0e-3}        # below ~3e-3 a rattler never stops
     T_on: {values: [1.0, 4.0], reference: 4.0}
     pulse_rest: {values: [1.0e-1, 2.0e-2], reference: 2.0e-2}
+    rest_on: {values: [1.0e-2, 3.0e-2], reference: 0.0}       # the skip on; 0: off, as the config
   pulses:
-    knobs: [seed, dt, n, L_x, T_on, pulse_rest]
+    knobs: [seed, dt, n, L_x, T_on, pulse_rest, rest_on]
     amplitudes: {a500: 5.0, a575: 5.75, a650: 6.5, a725: 7.25, a800: 8.0}
     n_pulses: 5
     stats: a575

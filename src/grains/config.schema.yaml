@@ -116,6 +116,21 @@ properties:
           hold: {type: integer, minimum: 1, default: 10, description: "consecutive frames that must pass, >= 1"}
           max_time: {type: number, exclusiveMinimum: 0, default: 60.0, description: "give up this long after switch-off [sqrt(d/g)], > 0"}
           max_force: {type: [number, "null"], exclusiveMinimum: 0, default: null, description: "largest net force on a grain at rest [m g], > 0; null: not tested"}
+      rest_on:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: >-
+          rest test under the force, at every frame of the force-on phase, translational motion and
+          static equilibrium: once it has held for `hold` frames, the rest of the force-on phase is not
+          integrated (the clock jumps to switch-off, the frames left count V_f = 0); stricter than
+          pulses.rest on every threshold (checked); off by default (docs/pulses.md)
+        properties:
+          enabled: {type: boolean, default: false, description: "skip the rest of the force-on phase once the test holds; false: every step of T_on is integrated"}
+          max_speed: {type: number, exclusiveMinimum: 0, default: 1.0e-2, description: "largest translational speed [sqrt(g d)], > 0, at most pulses.rest.max_speed"}
+          ke_per_grain: {type: number, exclusiveMinimum: 0, default: 1.0e-7, description: "mean translational kinetic energy per grain [m g d], > 0, at most pulses.rest.ke_per_grain"}
+          max_force: {type: number, exclusiveMinimum: 0, default: 0.1, description: "largest net force on a grain, focused force included [m g], > 0 (static equilibrium under the force), at most pulses.rest.max_force where that is set"}
+          hold: {type: integer, minimum: 1, default: 25, description: "consecutive frames that must pass, at least pulses.rest.hold and fewer than the frames of T_on"}
       unjam:
         type: object
         additionalProperties: false
@@ -313,7 +328,7 @@ properties:
         type: object
         additionalProperties: false
         minProperties: 1
-        description: "knob: {values, reference}; knobs seed, dt, k_n, n, L_x, skin, rest, T_on, pulse_rest (src/grains/tradeoff/knobs.py)"
+        description: "knob: {values, reference}; knobs seed, dt, k_n, n, L_x, skin, rest, T_on, pulse_rest, rest_on (src/grains/tradeoff/knobs.py)"
         patternProperties:
           "^(seed|dt|k_n|n|L_x|skin|rest|T_on|pulse_rest)$":
             type: object
@@ -324,6 +339,15 @@ properties:
                        description: "values of the knob, > 0, in its unit"}
               reference: {type: number, exclusiveMinimum: 0,
                           description: "the converged value errors are measured against: one of values or the config's own"}
+          "^rest_on$":
+            type: object
+            additionalProperties: false
+            required: [values, reference]
+            properties:
+              values: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0},
+                       description: "pulses.rest_on.max_speed of each setting, the test on [sqrt(g d)], > 0"}
+              reference: {type: number, minimum: 0,
+                          description: "one of values, or the config's own: its pulses.rest_on.max_speed, or 0 where the config has the test off (no packing is that still: nothing is skipped)"}
       pulses:
         type: object
         additionalProperties: false
@@ -332,7 +356,7 @@ properties:
           knobs:
             type: array
             default: []
-            items: {enum: [seed, dt, k_n, n, L_x, skin, rest, T_on, pulse_rest]}
+            items: {enum: [seed, dt, k_n, n, L_x, skin, rest, T_on, pulse_rest, rest_on]}
             description: "knobs whose settings also run pulse series (each must be in tradeoff.knobs)"
           amplitudes:
             type: object
