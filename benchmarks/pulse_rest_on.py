@@ -16,7 +16,10 @@ settings stayed bit-identical (they are until the first skip). Prints the machin
         --packings P1.nc P2.nc --P-DEM 6.0 [--pulses 16]
 
 The config files are layered as the workflow layers them; ``pulses.rest_on`` gives the test's
-thresholds (its ``enabled`` is set off and on here). Packings: ``python -m grains packing``.
+thresholds (its ``enabled`` is set off and on here). ``--off-config`` gives the "off" setting its own
+config files (default: those of ``--config``), to time today's protocol against a new one, e.g. the
+paper's dt = 5e-4 against dt = 2e-3 with the skip (docs/performance.md, "The cost of a pulse").
+Packings: ``python -m grains packing``.
 """
 
 from __future__ import annotations
@@ -111,17 +114,22 @@ def main():
     ap.add_argument("--packings", nargs="+", required=True, type=Path)
     ap.add_argument("--P-DEM", type=float, required=True)
     ap.add_argument("--pulses", type=int, default=16, help="pulses per packing and setting")
+    ap.add_argument("--off-config", nargs="+", help="config files of the 'off' setting (default: --config)")
     args = ap.parse_args()
 
-    cfg = grains_config.load(*args.config)
-    params = DEMParams.from_dict(cfg["dem"])
-    pulses = protocol_section(cfg["pulses"])
-    protos = {name: PulseProtocol.from_dict({**pulses,
-                                             "rest_on": {**pulses["rest_on"], "enabled": name == "on"}})
-              for name in SETTINGS}
+    cfgs = {"off": grains_config.load(*(args.off_config or args.config)), "on": grains_config.load(*args.config)}
+    cfg = cfgs["on"]
+    params = {name: DEMParams.from_dict(cfgs[name]["dem"]) for name in SETTINGS}
+    protos = {}
+    for name in SETTINGS:
+        pulses = protocol_section(cfgs[name]["pulses"])
+        protos[name] = PulseProtocol.from_dict({**pulses, "rest_on": {**pulses["rest_on"], "enabled": name == "on"}})
     rev = subprocess.run(["git", "-C", str(ROOT), "describe", "--always", "--dirty"], check=False,
                          capture_output=True, text=True).stdout.strip()
     print(f"{datetime.datetime.now():%Y-%m-%d %H:%M}, commit {rev}, {machine()}")
+    if args.off_config:
+        print(f"'off' setting: config {' + '.join(args.off_config)}, dt = {params['off'].numerics.dt:g}; "
+              f"'on': dt = {params['on'].numerics.dt:g}")
     print(f"config {' + '.join(args.config)}: {cfg['dem']['grains']['n']} grains, "
           f"T_on = {protos['on'].T_on:g}, P_DEM = {args.P_DEM:g}, {args.pulses} pulses per packing and "
           f"setting, packings {[str(p) for p in args.packings]}; the test under the force: {protos['on'].rest_on}")
@@ -138,7 +146,7 @@ def main():
         same = True
         for k in range(args.pulses):
             for name in SETTINGS if k % 2 == 0 else SETTINGS[::-1]:
-                row, record, state[name] = pulse(params, protos[name], state[name], args.P_DEM)
+                row, record, state[name] = pulse(params[name], protos[name], state[name], args.P_DEM)
                 rows[name].append(row)
                 records[name].append(record)
             same = same and np.array_equal(state["off"].x, state["on"].x)

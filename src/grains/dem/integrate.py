@@ -313,6 +313,12 @@ class Simulation:
                 raise SimulationError(self._explain_failure(step, self.step_time(step - self.step)))
         self._account(done, wall0, cpu0)
 
+    def skip(self, n_steps: int) -> None:
+        """Move the clock on by n_steps steps of dt without integrating them, for a packing at rest under
+        constant forces whose state those steps would not change (grains.pulses.protocol, ``rest_on``)."""
+        self.t = self.step_time(n_steps)
+        self.step += n_steps
+
     def step_time(self, steps: int) -> float:
         """Simulated time after ``steps`` more steps, accumulated as t + dt per step."""
         t, dt = self.t, self.params.numerics.dt

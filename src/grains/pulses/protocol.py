@@ -175,8 +175,7 @@ def run_pulse(sim, P_DEM: float, proto: PulseProtocol, field: fluidized.PlaneFie
         LOG.info("pulse P_DEM = %g: at rest under the force at t = %.2f (pulses.rest_on, %d frames); the %d "
                  "frames left of the force-on phase are not integrated", P_DEM, sim.t - t0, held, skipped)
     for _ in range(skipped):   # the clock as the steps would have left it; a frame of no motion
-        sim.t = sim.step_time(n_frame)
-        sim.step += n_frame
+        sim.skip(n_frame)
         record(True)
     sim.F = 0.0
     off = settle(sim, proto.rest, what=f"pulse P_DEM = {P_DEM:g}, after switch-off: packing", min_time=proto.min_off,
