@@ -59,7 +59,7 @@ tradeoff:
   open_dt_fraction: 0.3
   knobs:
     seed: {values: [2, 3], reference: 1}                                   # other packings: the noise floor
-    dt: {values: [1.25e-4, 2.5e-4, 1.0e-3, 2.0e-3, 4.0e-3], reference: 1.25e-4}
+    dt: {values: [1.25e-4, 2.5e-4, 1.0e-3, 2.0e-3, 2.5e-3, 4.0e-3], reference: 1.25e-4}
     k_n: {values: [3.0e+4, 1.0e+5], reference: 1.0e+5}   # dt scaled as k_n^-1/2; below 1e4 the rain trips the overlap guard
     n: {values: [500, 2000], reference: 2000}                             # column height, L_z scaled
     L_x: {values: [4.0, 8.0], reference: 8.0}                              # L_y = 2 L_x, height kept

@@ -23,7 +23,9 @@ pulses:
   motion: 0.01
   min_off: 2.0
   rest: {max_speed: 5.0e-2, ke_per_grain: 1.0e-6, hold: 10, max_time: 100.0}
-  rest_on: {enabled: false}   # skip the force-on phase once at rest under the force (docs/pulses.md)
+  # skip the force-on phase once at rest under the force (docs/pulses.md); the 33 d pile rings at 1e-8 to
+  # 1e-6 m g d per grain under the force, so the default 1e-7 is not held within T_on
+  rest_on: {enabled: false, ke_per_grain: 1.0e-6}
   unjam: {distance: 1.0, count: 2}
   plane: {cell: 1.0, half_width: 0.5}
 single:

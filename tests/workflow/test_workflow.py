@@ -169,7 +169,7 @@ def test_tradeoff_study_runs_on_demand_only(tiny, tmp_path):
 def test_default_tradeoff_plans_one_job_per_setting_and_amplitude(tmp_path):
     repo = copy_repo(tmp_path, ROOT / "config" / "config.yaml")
     jobs = planned(snakemake(repo, "-n", "tradeoff"))
-    assert jobs["tradeoff_packing"] == 20 and jobs["tradeoff_series"] == 18 * 5
+    assert jobs["tradeoff_packing"] == 21 and jobs["tradeoff_series"] == 19 * 5
 
 
 def test_every_computing_rule_names_a_stage_with_a_cli_twin():
