@@ -43,5 +43,5 @@ def test_label_uses_long_name_and_units():
     fig, ax = style.figure()
     ds = acoustics.acoustic_forces([1e6])
     style.label(ax, x=ds.P, y=ds.F_rad_mg)
-    assert ax.get_xlabel() == "acoustic pressure amplitude at focus [Pa]"
-    assert ax.get_ylabel().endswith("[m g]")
+    assert ax.get_xlabel() == "acoustic pressure amplitude at focus [$\\mathrm{Pa}$]"
+    assert ax.get_ylabel().endswith("[$m\\,g$]")

@@ -15,7 +15,8 @@ def _draw_profile(ax, coord, P, edges):
     ax.text(0.5 * (lo + hi), 0.35, f"{hi - lo:.2f} mm", ha="center", va="center", fontsize=6)
     ax.set_ylim(-0.3, 1.1)
     ax.set_xlim(coord.values[0] * 1e3, coord.values[-1] * 1e3)
-    return style.label(ax, x=f"{coord.attrs['long_name']} [mm]", y=P.attrs["long_name"].replace(", 0, 0", "").replace("0, 0, ", ""))
+    return style.label(ax, x=style.axis_text(f"${coord.attrs['long_name']}$", "mm"),
+                       y=P.attrs["long_name"].replace(", 0, 0", "").replace("0, 0, ", ""))
 
 
 def draw_lateral(ax, ds):

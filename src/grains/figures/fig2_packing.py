@@ -7,6 +7,7 @@ import json
 import numpy as np
 from matplotlib.collections import EllipseCollection
 
+from grains import units
 from grains.figures import style
 
 
@@ -26,7 +27,7 @@ def draw_packing(ax, packing):
     ax.set_xlim(-0.5 * box_y, 0.5 * box_y)
     ax.set_ylim(0.0, x[:, 2].max() + 2 * r.max())
     ax.set_aspect("equal")
-    return style.label(ax, x="y [d]", y="z [d]")
+    return style.label(ax, x=style.axis_text("$y$", units.LENGTH), y=style.axis_text("$z$", units.LENGTH))
 
 
 def draw_force_field(ax, field, floor_db: float = -30.0):
@@ -34,8 +35,8 @@ def draw_force_field(ax, field, floor_db: float = -30.0):
     im = ax.pcolormesh(field.y, field.z, np.maximum(field.f_dB_x0, floor_db), cmap="inferno", vmin=floor_db,
                        vmax=0.0, shading="nearest", rasterized=True)
     ax.set_aspect("equal")
-    ax.figure.colorbar(im, ax=ax, label="f / F [dB]", shrink=0.8)
-    return style.label(ax, x="y [d]", y="z [d]")
+    ax.figure.colorbar(im, ax=ax, label=style.axis_text("$f / F$", "dB", reduced=False), shrink=0.8)
+    return style.label(ax, x=style.axis_text("$y$", units.LENGTH), y=style.axis_text("$z$", units.LENGTH))
 
 
 def build(packing, field):

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from grains import units
 from grains.figures import style
 
 FLUIDIZED_LEVEL = 0.5  # outline: cells whose grains were counted in V_f during more than half the frames
@@ -26,7 +27,7 @@ def draw_velocity_field(ax, single, vmax=None, top=None):
     ax.set_ylim(0.0, pile_top(single) if top is None else top)
     ax.set_aspect("equal")
     ax.set_title(f"$P_{{DEM}}$ = {float(single.P_DEM):g}", loc="right")
-    style.label(ax, x="y [d]", y="z [d]")
+    style.label(ax, x=style.axis_text("$y$", units.LENGTH), y=style.axis_text("$z$", units.LENGTH))
     return im
 
 
@@ -46,7 +47,7 @@ def draw_volume_trace(ax, singles):
     ax.axvline(float(singles[0].T_on), color="0.5", linestyle=":", linewidth=0.8)
     ax.set_ylim(bottom=0.0)
     ax.legend(frameon=False, loc="upper right")
-    return style.label(ax, x="t from switch-on [sqrt(d/g)]", y="$V_f / V_{tot}$")
+    return style.label(ax, x=style.axis_text("$t$ from switch-on", units.TIME), y="$V_f / V_{tot}$")
 
 
 def build(singles):
@@ -57,7 +58,8 @@ def build(singles):
     top = max(pile_top(s) for s in singles)
     for ax, single in zip(axes[:-1], singles):
         im = draw_velocity_field(ax, single, vmax, top)
-    fig.colorbar(im, ax=list(axes[:-1]), location="bottom", label="pulse-averaged speed [sqrt(g d)]", shrink=0.5,
+    fig.colorbar(im, ax=list(axes[:-1]), location="bottom", shrink=0.5,
+                 label=style.axis_text("pulse-averaged speed", units.VELOCITY),
                  aspect=40)
     draw_volume_trace(axes[-1], singles)
     letters = "efgh" if n == 3 else "abcdefghij"[: n + 1]

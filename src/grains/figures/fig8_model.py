@@ -15,7 +15,8 @@ def draw_sequence(ax, series, realization: int = 0):
     ax.set_ylim(-0.1, 1.1)
     ax.set_yticks([0, 1])
     ax.set_xlim(series.pulse.values[0], series.pulse.values[-1])
-    ax.set_title(f"$\\sigma_p$ = {float(series.sigma_p):g} {series.sigma_p.attrs['units']}", loc="right")
+    unit = style.unit_text(style.unit_of(series.sigma_p))
+    ax.set_title(f"$\\sigma_p$ = {float(series.sigma_p):g} {unit}", loc="right")
     return style.label(ax, x=series.pulse, y="$m_i$")
 
 

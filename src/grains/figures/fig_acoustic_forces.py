@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from grains import units
 from grains.figures import style
 
 CURVES = (("F_rad_mg", "radiation, $\\Pi_{rad}\\pi r^2$", style.UNJAMMED, "-"),
@@ -16,7 +17,8 @@ def draw_forces(ax, ds):
         ax.loglog(P_MPa, ds[name].values, color=color, linestyle=linestyle, label=text)
     ax.axhline(1.0, color="0.6", linewidth=0.6)
     ax.legend(frameon=False, loc="lower right")
-    return style.label(ax, x="acoustic pressure amplitude at focus, P [MPa]", y="force on one grain [m g]")
+    return style.label(ax, x=style.axis_text("acoustic pressure amplitude at focus, $P$", "MPa"),
+                       y=style.axis_text("force on one grain", units.FORCE))
 
 
 def build(ds):

@@ -19,7 +19,7 @@ def _interval(fit, name) -> str:
     unit = str(row.parameter_units.values)
     end = lambda v: f"{v:.3g}" if np.isfinite(v) else "unbounded"  # noqa: E731
     bounds = f" [{end(lo)}, {end(hi)}]" if np.isfinite(lo) or np.isfinite(hi) else ""
-    return f"{SYMBOLS[name]} = {est:.3g}{bounds} {unit}"
+    return f"{SYMBOLS[name]} = {est:.3g}{bounds} {style.unit_text(unit)}".rstrip()
 
 
 def draw_fraction(ax, fit):

@@ -32,7 +32,7 @@ def draw_thresholds(ax, study):
     ax.plot(k, study.sigma_up, "^", color=style.UNJAMMED, label="cycle, increasing")
     ax.plot(k, study.sigma_down, "v", color=style.JAMMED, label="cycle, decreasing")
     ax.set_xticks(k, labels, rotation=60, ha="right", fontsize="small")
-    ax.set_ylabel(f"sigma_p [{study.sigma_half.attrs['units']}]")
+    ax.set_ylabel(style.axis_text("$\\sigma_p$", style.unit_of(study.sigma_half)))
     ax.legend(fontsize="small", frameon=False)
     return ax
 

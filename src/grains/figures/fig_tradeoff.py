@@ -16,8 +16,8 @@ from grains.tradeoff.table import QUANTITIES
 
 COST = {
     "collision": ("collision_steps", "steps per collision"),
-    "packing": ("packing_cpu_s", "packing CPU [s]"),
-    "pulses": ("pulses_cpu_s", "pulse series CPU [s]"),
+    "packing": ("packing_cpu_s", style.axis_text("packing CPU", "s")),
+    "pulses": ("pulses_cpu_s", style.axis_text("pulse series CPU", "s")),
 }
 MARKERS = "os^vD<>ph*"
 SPREAD = "seed"  # the knob whose errors are the realization spread

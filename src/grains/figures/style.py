@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import contextlib
 import os
+import re
 from pathlib import Path
 
 import matplotlib
@@ -59,14 +60,98 @@ def figure(width: str = "column", rows: int = 1, cols: int = 1, aspect: float = 
     return fig, axes
 
 
+REDUCED_SYMBOLS = frozenset("dmg")  # the paper's scales d, m, g: italic symbols, not metres and grams
+_FACTOR = re.compile(r"^(?P<base>sqrt\(.*\)|\(.*\)|[A-Za-z]+)(?:(?:\^|\*\*)?(?P<power>[+-]?\d+))?$")
+
+
+def _split(text: str, sep: str) -> list[str]:
+    """text split at each ``sep`` outside parentheses."""
+    parts, depth, start = [], 0, 0
+    for i, ch in enumerate(text):
+        depth += (ch == "(") - (ch == ")")
+        if ch == sep and depth == 0:
+            parts.append(text[start:i])
+            start = i + 1
+    return [*parts, text[start:]]
+
+
+def _factor(token: str, reduced: bool) -> tuple[str, int]:
+    """One factor of a unit string, ``base[^]power``, as (mathtext base, integer power)."""
+    match = _FACTOR.match(token)
+    if match is None:
+        raise ValueError(f"unit factor {token!r}: not a symbol, sqrt(...) or (...) with an integer power")
+    token, power = match["base"], int(match["power"] or 1)
+    if token.startswith("sqrt(") and token.endswith(")"):
+        base = f"\\sqrt{{{_math(token[5:-1], reduced)}}}"
+    elif token.startswith("(") and token.endswith(")"):
+        base = f"({_math(token[1:-1], reduced)})"
+    elif token == "degree":
+        base = "^\\circ"
+    elif reduced and token in REDUCED_SYMBOLS:
+        base = token
+    else:
+        base = f"\\mathrm{{{token}}}"
+    return base, power
+
+
+def _power(base: str, power: int) -> str:
+    if power == 1:
+        return base
+    exponent = str(power)
+    return f"{base}^{exponent}" if len(exponent) == 1 else f"{base}^{{{exponent}}}"
+
+
+def _math(unit: str, reduced: bool) -> str:
+    """The mathtext (without $) of a UDUNITS product ``a b-2`` or quotient ``a/b^2``."""
+    quotient = [part.strip() for part in _split(unit, "/")]
+    if len(quotient) == 2:
+        top, bottom = (_math(part, reduced) for part in quotient)
+        if " " in quotient[1].strip() and not quotient[1].startswith("sqrt("):
+            bottom = f"({bottom})"
+        return f"{top}/{bottom}"
+    if len(quotient) > 2:
+        raise ValueError(f"unit {unit!r}: more than one '/'")
+    factors = [_factor(token, reduced) for token in _split(" ".join(unit.split()), " ") if token]
+    up = [_power(b, p) for b, p in factors if p > 0]
+    down = [_power(b, -p) for b, p in factors if p < 0]
+    if not up:  # only negative powers: MPa-1 reads as MPa^-1, not 1/MPa
+        return "\\,".join(_power(b, p) for b, p in factors)
+    text = "\\,".join(up)
+    if down:
+        text += "/" + (down[0] if len(down) == 1 else "(" + "\\,".join(down) + ")")
+    return text
+
+
+def unit_text(unit: str, reduced: bool | None = None) -> str:
+    r"""A UDUNITS unit string typeset as mathtext, ``""`` for a pure number ("1" or "").
+
+    "m g d-2" and "m g/d^2" -> $m\,g/d^2$; "sqrt(d/g)" -> $\sqrt{d/g}$; "d3" -> $d^3$; "MPa-1" ->
+    $\mathrm{MPa}^{-1}$. ``reduced``: d, m and g are the paper's scales (italic symbols) rather than SI
+    metres and grams (upright); by default they are when every letter of the unit is one of them.
+    """
+    unit = str(unit).strip()
+    if unit in ("", "1"):
+        return ""
+    if reduced is None:
+        reduced = set(re.sub(r"sqrt|[^A-Za-z]", "", unit)) <= REDUCED_SYMBOLS
+    return f"${_math(unit, reduced)}$"
+
+
+def axis_text(name: str, unit: str = "1", reduced: bool | None = None) -> str:
+    """'name [unit]' with the unit typeset by :func:`unit_text`; the name alone for a pure number."""
+    unit = unit_text(unit, reduced)
+    return f"{name} [{unit}]" if unit else name
+
+
 def _text(quantity) -> str:
-    """'long_name [units]' from an xarray variable's attrs; a plain string is returned as is."""
+    """'long_name [unit]' from an xarray variable's attrs, the unit typeset; a plain string as is."""
     if isinstance(quantity, str):
         return quantity
     attrs = quantity.attrs
     name = attrs.get("long_name", quantity.name or "")
-    unit = attrs.get("reduced_units") or attrs.get("units", "1")
-    return name if unit in ("1", "") else f"{name} [{unit}]"
+    if attrs.get("reduced_units"):
+        return axis_text(name, attrs["reduced_units"], reduced=True)
+    return axis_text(name, attrs.get("units", "1"), reduced=False)
 
 
 def branch_lines(branch) -> dict:
@@ -87,11 +172,44 @@ def label(ax, x=None, y=None):
     return ax
 
 
-def panel_letters(fig, letters, axes=None, x: float = 0.02, y: float = 0.98):
+def unit_of(quantity, default: str = "1") -> str:
+    """The unit of an xarray variable: ``reduced_units``, else ``units``, else ``default``."""
+    attrs = getattr(quantity, "attrs", {})
+    return attrs.get("reduced_units") or attrs.get("units") or default
+
+
+def clear_of_legend(ax, pad: float = 0.03, passes: int = 2):
+    """Raise the top of ax's y range (linear or log) until all its data lie under its legend, a legend
+    placed at the top of the axes; ``pad`` [axes fraction] between them. The layout is drawn ``passes``
+    times, since moving the limits changes the tick labels and so the axes' size."""
+    legend = ax.get_legend()
+    if legend is None:
+        return ax
+    log = ax.get_yscale() == "log"
+    scale = (np.log10, lambda v: 10.0**v) if log else (lambda v: v, lambda v: v)
+    for _ in range(passes):
+        ax.figure.draw_without_rendering()
+        bottom = legend.get_window_extent().transformed(ax.transAxes.inverted()).y0 - pad
+        lows, tops = [], []
+        for line in ax.get_lines():
+            y = np.asarray(line.get_ydata(), float)
+            y = y[np.isfinite(y) & ((y > 0) if log else True)]
+            if y.size:
+                lows.append(y.min())
+                tops.append(y.max())
+        if not tops or not 0.2 < bottom < 1.0:
+            return ax
+        lo, hi = scale[0](ax.get_ylim()[0]), scale[0](max(tops))
+        lo = min(lo, scale[0](min(lows)))
+        ax.set_ylim(scale[1](lo), scale[1](lo + (hi - lo) / bottom))
+    return ax
+
+
+def panel_letters(fig, letters, axes=None, x: float = 0.02, y: float = 0.98, va: str = "top"):
     """Write (a), (b), ... in the top-left corner of each axes (default: the figure's axes in order)."""
     axes = fig.axes if axes is None else axes
     for ax, letter in zip(axes, letters):
-        ax.text(x, y, f"({letter})", transform=ax.transAxes, ha="left", va="top", fontweight="bold")
+        ax.text(x, y, f"({letter})", transform=ax.transAxes, ha="left", va=va, fontweight="bold")
     return fig
 
 
