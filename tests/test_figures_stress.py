@@ -37,23 +37,28 @@ def test_fig6_draws_the_chains_and_the_mean_pressure_map(tmp_path, regime_maps):
     chains = _chains()
     mean = maps.mean_map(regime_maps["intermittent"])
     fig = fig6_chains.build(chains, mean)
-    ax_a, ax_b, bar = fig.axes
+    ax_a, ax_b = fig.axes
+    (bar,) = ax_b.child_axes                              # the colour bar, an inset of (b)
     patches = [c for c in ax_a.collections if isinstance(c, PatchCollection)]
     assert len(patches) == 1 and len(patches[0].get_paths()) == chains.sizes["section"] == 4
     (segments,) = [c for c in ax_a.collections if isinstance(c, LineCollection)]
     ends = np.stack([np.stack([chains.y_i, chains.z_i], -1), np.stack([chains.y_j, chains.z_j], -1)], 1)
     np.testing.assert_array_equal(np.array(segments.get_segments()), ends)
     np.testing.assert_allclose(segments.get_linewidths(), fig6_chains.MAX_WIDTH * np.array([1.0, 0.5, 0.25]))
-    assert ax_a.get_title(loc="right") == "plane x = 0"
+    assert ax_a.get_title(loc="right") == "plane $x$ = 0"
     assert ax_a.get_xlim() == ax_b.get_xlim() and ax_a.get_ylim() == ax_b.get_ylim()
     (mesh,) = [c for c in ax_b.collections if isinstance(c, QuadMesh)]
     np.testing.assert_array_equal(np.asarray(mesh.get_array()).reshape(mean.Pi.shape), mean.Pi.values)
     streamlines = [c for c in ax_b.collections if isinstance(c, LineCollection)]
     assert streamlines and all(len(c.get_segments()) for c in streamlines)
-    assert bar.get_ylabel() == "$\\langle\\Pi\\rangle$ [m g d-2]"
+    assert bar.get_ylabel() == "$\\langle\\Pi\\rangle$ [$m\\,g/d^2$]"
+    fig.draw_without_rendering()                          # the bar is the height of the map, beside it
+    box, bar_box = ax_b.get_position(), bar.get_position()
+    assert np.isclose(bar_box.y0, box.y0) and np.isclose(bar_box.y1, box.y1) and bar_box.x0 > box.x1
+    assert box.height > 0.5                               # the maps fill the canvas, less titles and labels
     assert ax_b.get_title(loc="right") == "$P_{DEM}$ = 10, 20 states"
     for ax, letter in ((ax_a, "(a)"), (ax_b, "(b)")):
-        assert (ax.get_xlabel(), ax.get_ylabel()) == ("y [d]", "z [d]") and letter in _letters(ax)
+        assert (ax.get_xlabel(), ax.get_ylabel()) == ("$y$ [$d$]", "$z$ [$d$]") and letter in _letters(ax)
     check_written(tmp_path, fig, "fig6")
 
 
@@ -87,7 +92,17 @@ def test_fig7_draws_the_pdfs_the_correlations_and_the_increment_pdfs(tmp_path, r
         pdf = stats.dPi_pdf.sel(outcome=outcome).values
         np.testing.assert_array_equal(line.get_ydata(), np.where(pdf > 0, pdf, np.nan))
     labels = [(ax.get_xlabel(), ax.get_ylabel()) for ax in fig.axes]
-    assert labels == [("$\\Pi$ [m g d-2]", "PDF"), ("$n_p$", "$\\mathcal{C}(n_p)$"),
-                      ("$\\delta\\Pi$ [m g d-2]", "PDF")]
+    pdf = "PDF [$(m\\,g/d^2)^{-1}$]"
+    assert labels == [("$\\Pi$ [$m\\,g/d^2$]", pdf), ("$n_p$", "$\\mathcal{C}(n_p)$"),
+                      ("$\\delta\\Pi$ [$m\\,g/d^2$]", pdf)]
+    means = [t.get_text() for t in ax_b.get_legend().get_texts()]   # (b) says which colour has which <C>
+    assert [m.split(":")[0] for m in means] == ["unjammed", "jammed"]
+    for text, outcome in zip(means, ("unjammed", "jammed")):
+        assert f"{float(intermittent.C_mean.sel(outcome=outcome)):.3f}" in text
+    fig.draw_without_rendering()
+    for ax in fig.axes:                                   # each legend lies above all the data of its panel
+        points = [np.column_stack([line.get_xdata(), line.get_ydata()]) for line in ax.get_lines()]
+        top = max(np.nanmax(ax.transData.transform(xy)[:, 1]) for xy in points if np.isfinite(xy[:, 1]).any())
+        assert ax.get_legend().get_window_extent().y0 > top
     assert all(letter in _letters(ax) for ax, letter in zip(fig.axes, ("(a)", "(b)", "(c)")))
     check_written(tmp_path, fig, "fig7")

@@ -7,8 +7,12 @@ import numpy as np
 from matplotlib.collections import LineCollection, PatchCollection
 from matplotlib.patches import Circle
 
+from grains import units
 from grains.figures import style
 
+BAR_WIDTH = 0.06  # colour bar of (b), in fractions of the map's width
+MAP_WIDTH = 1.2  # width of one map [in]: the column less the y labels, tick labels and (b)'s colour bar
+FRAME = 0.6  # title, x tick labels and x label above and below a map [in]
 MAX_WIDTH = 2.5  # line width of the largest normal force [pt]
 PHI_MIN = 0.3  # streamlines only inside the packing (mean packing fraction above this)
 
@@ -23,27 +27,40 @@ def draw_chains(ax, chains):
     ax.add_collection(LineCollection(segments, linewidths=widths, colors=style.UNJAMMED, capstyle="round"))
     ax.set_aspect("equal")
     ax.autoscale_view()
-    ax.set_title(f"plane x = {float(chains.x0):g}", loc="right")
-    return style.label(ax, x="y [d]", y="z [d]")
+    ax.set_title(f"plane $x$ = {float(chains.x0):g}", loc="right")
+    return _label_yz(ax)
 
 
 def draw_pressure(ax, mean):
     """<Pi>(y, z) in linear colour levels and streamlines of the oriented most compressive axis."""
     mesh = ax.pcolormesh(mean.y, mean.z, mean.Pi, cmap="viridis", shading="nearest", rasterized=True)
-    ax.figure.colorbar(mesh, ax=ax, label="$\\langle\\Pi\\rangle$ [m g d-2]", shrink=0.8)
+    bar = ax.inset_axes([1.04, 0.0, BAR_WIDTH, 1.0])  # in axes fractions: the bar is the map's height
+    ax.figure.colorbar(mesh, cax=bar,
+                       label=style.axis_text("$\\langle\\Pi\\rangle$", style.unit_of(mean.Pi, units.STRESS)))
     norm = np.hypot(mean.u_y, mean.u_z).values
     norm[(norm == 0) | (mean.phi.values < PHI_MIN)] = np.nan
     ax.streamplot(mean.y.values, mean.z.values, mean.u_y.values / norm, mean.u_z.values / norm, color="k",
                   linewidth=0.5, density=1.2, arrowstyle="-", broken_streamlines=False)
     ax.set_aspect("equal")
     ax.set_title(f"$P_{{DEM}}$ = {float(mean.P_DEM):g}, {int(mean.n_rest)} states", loc="right")
-    return style.label(ax, x="y [d]", y="z [d]")
+    return _label_yz(ax)
+
+
+def _label_yz(ax):
+    return style.label(ax, x=style.axis_text("$y$", units.LENGTH), y=style.axis_text("$z$", units.LENGTH))
+
+
+def map_height(mean) -> float:
+    """Figure height [in] that fits two maps of the (y, z) extent of ``mean`` side by side in a column."""
+    cells = [float(np.ptp(c.values)) + (float(c.values[1] - c.values[0]) if c.size > 1 else 1.0)
+             for c in (mean.y, mean.z)]
+    return MAP_WIDTH * cells[1] / max(cells[0], 1e-9) + FRAME
 
 
 def build(chains, mean):
-    # two equal-aspect maps side by side: the height follows the map's z/y extent
-    ratio = float(np.ptp(mean.z.values) / max(np.ptp(mean.y.values), 1e-9))
-    fig, (ax_a, ax_b) = style.figure(width="column", cols=2, aspect=1.15 * ratio + 0.3)
+    # two equal-aspect maps side by side: the figure's height is the maps' height, their width times the
+    # z / y extent of the map, plus the titles and the tick labels
+    fig, (ax_a, ax_b) = style.figure(width="column", cols=2, aspect=2 * map_height(mean) / style.COLUMN)
     draw_chains(ax_a, chains)
     draw_pressure(ax_b, mean)
     ax_a.set_xlim(ax_b.get_xlim())                                 # the same (y, z) window
