@@ -90,6 +90,17 @@ def test_a_missing_or_malformed_config(tmp_path, capsys):
     assert status == 2 and "bad.yaml: not valid YAML at line 1, column 20" in line
 
 
+def test_a_repeated_config_is_layered_as_the_workflow_layers_it(tmp_path, capsys):
+    """--config A --config B: B over A, as snakemake --configfile A B; a case only B names is found."""
+    extra = tmp_path / "extra.yaml"
+    extra.write_text("single:\n  cases: {extra: 2.5}\n")
+    packing = fake(tmp_path / "packing.nc", ["x", "v", "radius", "contact_i"])
+    status, line = one_line(capsys, ["single-pulse", "--config", str(TINY), "--config", str(extra), "--case",
+                                     "weak", str(packing), str(tmp_path / "out.nc")])
+    assert status == 2 and line == ("grains single-pulse: --case 'weak': not an entry of single.cases in the "
+                                    "config; expected one of extra")
+
+
 def test_debug_shows_the_traceback(tmp_path):
     with pytest.raises(FileError, match="no such file"):
         cli.main(["--debug", "export", str(tmp_path / "nope.nc"), str(tmp_path / "out.xyz")])

@@ -46,7 +46,9 @@ def _parser() -> argparse.ArgumentParser:
         for name in st.outputs:
             p.add_argument(f"{name}_out" if name in st.inputs else name, metavar=name.upper())
         if st.select is not None:
-            p.add_argument("--config", required=True, help="config file, validated like the workflow's")
+            p.add_argument("--config", required=True, action="append", metavar="FILE",
+                           help="config file, validated like the workflow's; repeated, each file is layered "
+                                "over the ones before (config/README.md)")
         for name in st.options:   # a pulse stage's seed only labels its output; a packing's draws it
             required = name not in ("pulse", "seed") or st.name == "packing"
             p.add_argument(f"--{name}", type=_OPTION_TYPES.get(name, str), required=required)
@@ -99,7 +101,7 @@ def _dispatch(args) -> None:
     else:
         st = stages.stage(args.stage)
         options = {name: getattr(args, name) for name in st.options}
-        params = st.params(config_mod.load(args.config), **options) if st.select is not None else {}
+        params = st.params(config_mod.load(*args.config), **options) if st.select is not None else {}
         sources = stages.gather(st.inputs, lambda n: getattr(args, n))
         outputs = [getattr(args, f"{n}_out" if n in st.inputs else n) for n in st.outputs]
         options.update(threads=getattr(args, "threads", 1), checkpoint=getattr(args, "checkpoint", None))
