@@ -10,7 +10,7 @@ import json
 import numpy as np
 import xarray as xr
 
-from grains import io
+from grains import io, units
 from grains.analysis import series as series_analysis
 from grains.analysis.correlation import successive_correlation
 from grains.analysis.increments import increments
@@ -65,17 +65,17 @@ def series_stage(
             "dPi_mean": (
                 (),
                 float(dPi.mean()),
-                reduced("mean pressure increment dPi over cells and pairs", "m g/d^2"),
+                reduced("mean pressure increment dPi over cells and pairs", units.STRESS),
             ),
             "dPi_sd": (
                 (),
                 float(dPi.std(ddof=1)),
-                reduced("standard deviation of dPi over cells and pairs", "m g/d^2"),
+                reduced("standard deviation of dPi over cells and pairs", units.STRESS),
             ),
             "dPi_pair_sd": (
                 "pair",
                 dPi.reshape(dPi.shape[0], -1).std(axis=1, ddof=1),
-                reduced("standard deviation of dPi over the cells of one pair", "m g/d^2"),
+                reduced("standard deviation of dPi over the cells of one pair", units.STRESS),
             ),
         },
         coords={

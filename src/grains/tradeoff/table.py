@@ -25,7 +25,7 @@ import json
 import numpy as np
 import xarray as xr
 
-from grains import io
+from grains import io, units
 from grains.analysis.static import static_observables
 from grains.analysis.threshold import unjamming_threshold
 from grains.dem.params import DEMParams
@@ -44,7 +44,7 @@ QUANTITIES = {
     "bottom_share": ("share of the weight on the bottom wall", "1", "relative", "packing"),
     "P_half": ("unjamming threshold P_DEM(phi = 1/2)", "1", "absolute", "pulses"),
     "C_mean": ("mean correlation <C> of successive pressure maps", "1", "absolute", "pulses"),
-    "dPi_sd": ("standard deviation of the pressure increments dPi", "m g/d^2", "relative", "pulses"),
+    "dPi_sd": ("standard deviation of the pressure increments dPi", units.STRESS, "relative", "pulses"),
 }
 
 
