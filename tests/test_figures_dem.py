@@ -66,9 +66,15 @@ def test_fig4_maps_the_model_so_that_phi_one_half_coincide(tmp_path):
     with style.context():
         fig = fig4_intermittency.build(summary, phi, model)
         style.save(fig, tmp_path / "f.pdf", tmp_path / "f.png")
+        fig.draw_without_rendering()
     line = fig.axes[1].get_lines()[0]
     np.testing.assert_allclose(line.get_xdata(), [5.25, 6.0, 6.75])
     assert (tmp_path / "f.png").stat().st_size > 0
+    for ax in fig.axes:  # each y label on the canvas and no taller than its axes, the letter above the axes
+        label, box = ax.yaxis.label.get_window_extent(), ax.get_window_extent()
+        assert fig.bbox.y0 <= label.y0 and label.y1 <= fig.bbox.y1 and label.height <= box.height
+        assert ax.texts[-1].get_window_extent().y0 > box.y1
+    assert [ax.texts[-1].get_text() for ax in fig.axes] == ["(b)", "(c)"]
 
 
 def test_fig5_closes_the_loop_at_the_top_step_and_draws_each_packing():

@@ -44,5 +44,5 @@ def build(packing, field):
     draw_packing(ax_a, packing)
     draw_force_field(ax_b, field)
     ax_b.set_ylim(ax_a.get_ylim())
-    style.panel_letters(fig, "ab", axes=[ax_a, ax_b], x=-0.02, y=1.1)
+    style.panel_letters(fig, "ab", axes=[ax_a, ax_b])
     return fig

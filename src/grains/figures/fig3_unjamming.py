@@ -63,5 +63,5 @@ def build(singles):
                  aspect=40)
     draw_volume_trace(axes[-1], singles)
     letters = "efgh" if n == 3 else "abcdefghij"[: n + 1]
-    style.panel_letters(fig, letters, axes=list(axes), x=0.03, y=0.97)
+    style.panel_letters(fig, letters, axes=list(axes))
     return fig

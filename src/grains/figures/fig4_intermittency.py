@@ -48,7 +48,8 @@ def draw_fraction(ax, phi, model):
 
 
 def build(summary, phi, model):
-    fig, (ax_b, ax_c) = style.figure(width="column", rows=2, aspect=0.55)
+    # 0.75 per panel: the axes of (c) is taller than its y label (at 0.55 the label ran off the top)
+    fig, (ax_b, ax_c) = style.figure(width="column", rows=2, aspect=0.75)
     draw_volume_series(ax_b, summary)
     draw_fraction(ax_c, phi, model)
     style.panel_letters(fig, "bc", axes=[ax_b, ax_c])

@@ -68,7 +68,9 @@ def draw_cycle(ax, fit):
 def build(fit):
     """(a) phi(P_DEM); (b) the sweep, when the fit dataset holds one."""
     has_cycle = "step" in fit.dims
-    fig, axes = style.figure(width="column", rows=2 if has_cycle else 1, aspect=0.6 if has_cycle else 0.75)
+    # 0.75 per panel: each axes is taller than its y label, which the constrained layout leaves centred
+    # on the axes and does not make room for along its length (at 0.6 the label of (a) ran off the top)
+    fig, axes = style.figure(width="column", rows=2 if has_cycle else 1, aspect=0.75)
     axes = np.atleast_1d(axes)
     draw_fraction(axes[0], fit)
     if has_cycle:

@@ -205,11 +205,19 @@ def clear_of_legend(ax, pad: float = 0.03, passes: int = 2):
     return ax
 
 
-def panel_letters(fig, letters, axes=None, x: float = 0.02, y: float = 0.98, va: str = "top"):
-    """Write (a), (b), ... in the top-left corner of each axes (default: the figure's axes in order)."""
+def panel_letters(fig, letters, axes=None, pad: float | None = None):
+    """Write (a), (b), ... above the top-left corner of each axes (default: the figure's axes in order),
+    outside the data: left-aligned with the axes' y label (else the axes' left edge), on the baseline of
+    the titles, ``pad`` [points] above the axes' top (default: axes.titlepad), clear of a right-hand
+    title (P_DEM, the plane).
+    The letters are annotations of the axes, so that the constrained layout makes room for them; call
+    this after the y labels are set."""
     axes = fig.axes if axes is None else axes
+    pad = plt.rcParams["axes.titlepad"] if pad is None else pad
     for ax, letter in zip(axes, letters):
-        ax.text(x, y, f"({letter})", transform=ax.transAxes, ha="left", va=va, fontweight="bold")
+        left = ax.yaxis.label if ax.get_ylabel() and ax.yaxis.get_label_position() == "left" else "axes fraction"
+        ax.annotate(f"({letter})", xy=(0.0, 1.0), xycoords=(left, "axes fraction"), xytext=(0.0, pad),
+                    textcoords="offset points", ha="left", va="baseline", fontweight="bold")
     return fig
 
 
