@@ -215,7 +215,8 @@ def panel_letters(fig, letters, axes=None, pad: float | None = None):
     axes = fig.axes if axes is None else axes
     pad = plt.rcParams["axes.titlepad"] if pad is None else pad
     for ax, letter in zip(axes, letters):
-        left = ax.yaxis.label if ax.get_ylabel() and ax.yaxis.get_label_position() == "left" else "axes fraction"
+        labelled = ax.get_ylabel() and ax.yaxis.get_label_position() == "left"
+        left = ax.yaxis.label if labelled else "axes fraction"
         ax.annotate(f"({letter})", xy=(0.0, 1.0), xycoords=(left, "axes fraction"), xytext=(0.0, pad),
                     textcoords="offset points", ha="left", va="baseline", fontweight="bold")
     return fig
