@@ -15,6 +15,7 @@ import argparse
 import os
 import platform
 import statistics
+import subprocess
 from pathlib import Path
 
 import numba
@@ -29,14 +30,28 @@ from grains.dem.state import GrainState
 
 
 def machine() -> str:
+    """The CPU model, cores, load average and versions, for every benchmark's header."""
     cpu = platform.processor() or "unknown cpu"
     try:
         with open("/proc/cpuinfo") as fh:
             cpu = next(line.split(":", 1)[1].strip() for line in fh if line.startswith("model name"))
     except (OSError, StopIteration):
         pass
-    return (f"{cpu}, {os.cpu_count()} cores, Python {platform.python_version()}, numba {numba.__version__}, "
-            f"numpy {np.__version__}")
+    try:
+        load = " ".join(f"{x:.2f}" for x in os.getloadavg())
+    except OSError:
+        load = "?"
+    return (f"{cpu}, {os.cpu_count()} cores, load {load}, Python {platform.python_version()}, "
+            f"numba {numba.__version__}, numpy {np.__version__}")
+
+
+def commit() -> str:
+    """git describe of this tree (``-dirty`` with uncommitted changes), or "unknown"."""
+    try:
+        return subprocess.run(["git", "describe", "--always", "--dirty"], capture_output=True, text=True,
+                              cwd=Path(__file__).parent, check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown"
 
 
 def rate(cost: dict) -> float:

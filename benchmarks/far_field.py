@@ -34,14 +34,10 @@ Prints figures, asserts nothing.
 from __future__ import annotations
 
 import argparse
-import os
-import platform
 import statistics
-import subprocess
 import time
 from pathlib import Path
 
-import numba
 import numpy as np
 
 from grains import config as config_mod
@@ -54,6 +50,8 @@ from grains.dem.integrate import Simulation
 from grains.dem.params import DEMParams
 from grains.dem.state import GrainState
 from grains.pulses.protocol import PulseProtocol, run_pulse
+
+from dem_throughput import commit, machine
 
 THRESHOLDS = (1e-2, 1e-3, 1e-4, 1e-5)  # displacement over one frame [d]; 1e-2 is pulses.motion (V_f)
 NEVER = 2                               # index of the threshold of the "never moved" column (1e-4 d)
@@ -70,29 +68,6 @@ SCHEMES = {  # name: (label, bin edges in the scheme's unit, unit)
 WINDOWS_ON = (0.0, 0.1, 0.5, 1.0, 2.0, 5.0, np.inf)    # time windows after switch-on [sqrt(d/g)]
 WINDOWS_OFF = (0.0, 0.1, 0.5, 1.0, 2.0, 5.0, np.inf)   # time windows after switch-off [sqrt(d/g)]
 FAR = (4.0, 8.0)                                       # rho bounds of the time profile [sigma]
-
-
-def machine() -> str:
-    cpu = platform.processor() or "unknown cpu"
-    try:
-        with open("/proc/cpuinfo") as fh:
-            cpu = next(line.split(":", 1)[1].strip() for line in fh if line.startswith("model name"))
-    except (OSError, StopIteration):
-        pass
-    try:
-        load = " ".join(f"{x:.2f}" for x in os.getloadavg())
-    except OSError:
-        load = "?"
-    return (f"{cpu}, {os.cpu_count()} cores, load {load}, Python {platform.python_version()}, "
-            f"numba {numba.__version__}, numpy {np.__version__}")
-
-
-def commit() -> str:
-    try:
-        return subprocess.run(["git", "describe", "--always", "--dirty"], capture_output=True, text=True,
-                              cwd=Path(__file__).parent, check=True).stdout.strip()
-    except (OSError, subprocess.CalledProcessError):
-        return "unknown"
 
 
 def focal_distance(x, params: DEMParams) -> np.ndarray:

@@ -26,7 +26,6 @@ from __future__ import annotations
 
 import argparse
 import datetime
-import subprocess
 import sys
 import time
 from pathlib import Path
@@ -37,7 +36,7 @@ from scipy.stats import binomtest
 ROOT = Path(__file__).resolve().parents[1]
 sys.path[:0] = [str(ROOT / "src"), str(Path(__file__).resolve().parent)]    # this tree's grains first
 
-from dem_throughput import machine
+from dem_throughput import commit, machine
 
 from grains import config as grains_config
 from grains import io, units
@@ -124,9 +123,7 @@ def main():
     for name in SETTINGS:
         pulses = protocol_section(cfgs[name]["pulses"])
         protos[name] = PulseProtocol.from_dict({**pulses, "rest_on": {**pulses["rest_on"], "enabled": name == "on"}})
-    rev = subprocess.run(["git", "-C", str(ROOT), "describe", "--always", "--dirty"], check=False,
-                         capture_output=True, text=True).stdout.strip()
-    print(f"{datetime.datetime.now():%Y-%m-%d %H:%M}, commit {rev}, {machine()}")
+    print(f"{datetime.datetime.now():%Y-%m-%d %H:%M}, commit {commit()}, {machine()}")
     if args.off_config:
         print(f"'off' setting: config {' + '.join(args.off_config)}, dt = {params['off'].numerics.dt:g}; "
               f"'on': dt = {params['on'].numerics.dt:g}")

@@ -13,7 +13,6 @@ against the continuous t_c. Prints a Markdown table; asserts nothing.
 from __future__ import annotations
 
 import argparse
-import math
 
 import numpy as np
 
@@ -32,15 +31,13 @@ def row(e: float, dt: float, name: str, radii, phases: int) -> str:
     largest = min(0.3, largest_dt_fraction(contact, grains))
     if dt > largest * t_c:
         return f"| {e:g} | {dt:g} | {name} | beyond the guard (largest dt {largest * t_c:.3g}) | | | | |"
-    m = [(2.0 * r) ** 3 for r in radii]
-    m_eff = m[0] if len(m) == 1 else m[0] * m[1] / (m[0] + m[1])
-    omega_dt = math.sqrt(contact.k_n / m_eff) * dt
+    scene = phased_collisions(radii, 1.0, phases, dt=dt, contact=contact, max_dt_fraction=max(0.05, dt / t_c))
+    m_eff, omega_dt = scene.m_eff, scene.omega_dt
     s = (np.arange(4096) + 0.5) / 4096
     applied = restitution.discrete_damping_ratio(e, omega_dt)
     e_new, steps = restitution.collision(applied, omega_dt, s)
     e_old, _ = restitution.collision(restitution.continuous_damping_ratio(e), omega_dt, s)
-    engine = phased_collisions(radii, 1.0, phases, dt=dt, contact=contact,
-                               max_dt_fraction=max(0.05, dt / t_c)).run(20000)
+    engine = scene.run(20000)
     t_err = steps.mean() * dt / contact.collision_time(m_eff) - 1.0
     return (f"| {e:g} | {dt:g} | {name} | {omega_dt:.3f} | {engine['e'].mean() / e - 1:+.2e} | "
             f"[{e_new.min() / e - 1:+.3f}, {e_new.max() / e - 1:+.3f}] | {e_old.mean() / e - 1:+.2e} "

@@ -1,7 +1,6 @@
 """Restitution of the discrete collision (grains.dem.restitution): the closed form against the step map
 iterated, the damping that rebounds with e at any time step, and the engine against both."""
 
-import math
 
 import numpy as np
 import pytest
@@ -32,12 +31,6 @@ def _iterated(beta, omega_dt, s):
                 t_c.append(n - 1 + before / (before - delta) - t_in)
                 break
     return np.array(e), np.array(t_c)
-
-
-def _omega_dt(radii, dt):
-    m = [(2.0 * r) ** 3 for r in radii]
-    m_eff = m[0] if len(m) == 1 else m[0] * m[1] / (m[0] + m[1])
-    return math.sqrt(K_N / m_eff) * dt, m_eff
 
 
 @pytest.mark.parametrize("e", [0.1, 0.5, 0.86, 0.99])
@@ -129,7 +122,7 @@ def test_engine_rebounds_with_e_for_every_contact_at_any_admitted_step(e, dt):
     contact = ContactParams(k_n=K_N, e=e, mu=0.1)
     for name, radii in CONTACTS.items():
         scene = phased_collisions(radii, 1.0, 256, dt=dt, contact=contact, max_dt_fraction=fraction)
-        omega_dt, _ = _omega_dt(radii, dt)
+        omega_dt = scene.omega_dt
         out = scene.run(20000)
         beta = float(damping_ratios(e, np.array([omega_dt]))[0])
         expected, _ = collision(beta, omega_dt, out["phase"])
@@ -155,8 +148,9 @@ def test_engine_contact_time_keeps_its_own_error(dt):
     omega dt = 0.1, 1.6 % at 0.4 for e = 0.86)."""
     contact = ContactParams(k_n=K_N, e=0.86, mu=0.1)
     for radii in CONTACTS.values():
-        out = phased_collisions(radii, 1.0, 64, dt=dt, contact=contact, max_dt_fraction=0.15).run(20000)
-        omega_dt, m_eff = _omega_dt(radii, dt)
+        scene = phased_collisions(radii, 1.0, 64, dt=dt, contact=contact, max_dt_fraction=0.15)
+        out = scene.run(20000)
+        omega_dt, m_eff = scene.omega_dt, scene.m_eff
         _, steps = collision(float(damping_ratios(0.86, np.array([omega_dt]))[0]), omega_dt, out["phase"])
         np.testing.assert_allclose(out["t_c"], steps * dt, rtol=1e-5)
         shortfall = 1.0 - out["t_c"].mean() / contact.collision_time(m_eff)

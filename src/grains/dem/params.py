@@ -251,8 +251,8 @@ def check_box_holds_grains(box: BoxParams, grains: GrainParams) -> None:
 def shortest_collision(contact: ContactParams, grains: GrainParams) -> tuple[float, str]:
     """Shortest collision time among the contacts the size range allows [sqrt(d/g)], and which:
     two grains of diameter d_min (m_eff = d_min^3 / 2) collide faster than one such grain and a wall."""
-    m_min = grains.d_min**3
-    return contact.collision_time(0.5 * m_min), f"two grains of diameter d_min = {grains.d_min:g}"
+    m_light, _ = contact_masses(grains.d_min, grains.d_max)
+    return contact.collision_time(m_light), f"two grains of diameter d_min = {grains.d_min:g}"
 
 
 def verlet_stability_limit(omega: float, beta: float) -> float:

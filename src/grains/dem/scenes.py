@@ -8,6 +8,7 @@ step is checked for.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -74,6 +75,20 @@ class Collisions:
     i: np.ndarray
     j: np.ndarray
     speed: float
+
+    @property
+    def m_eff(self) -> float:
+        """Effective mass of the collisions [m]: m_i m_j / (m_i + m_j), or m_i on the floor."""
+        m_i = float(self.sim.m[self.i[0]])
+        if self.j[0] < 0:
+            return m_i
+        m_j = float(self.sim.m[self.j[0]])
+        return m_i * m_j / (m_i + m_j)
+
+    @property
+    def omega_dt(self) -> float:
+        """Omega = sqrt(k_n / m_eff) dt [1] of the collisions (grains.dem.restitution)."""
+        return math.sqrt(self.sim.params.contact.k_n / self.m_eff) * self.sim.params.numerics.dt
 
     def overlaps(self) -> np.ndarray:
         """Overlap of each collision [d] (< 0: apart)."""
