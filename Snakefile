@@ -35,6 +35,7 @@ wildcard_constraints:
 include: "workflow/rules/common.smk"
 include: "workflow/rules/packing.smk"
 include: "workflow/rules/pulses.smk"
+include: "workflow/rules/scan.smk"
 include: "workflow/rules/stress.smk"
 include: "workflow/rules/statistics.smk"
 include: "workflow/rules/model.smk"

@@ -94,3 +94,24 @@ def test_fig5_closes_the_loop_at_the_top_step_and_draws_each_packing():
     np.testing.assert_allclose(lines[5].get_xdata(), [3.0, 2.0, 1.0])  # the decreasing line starts at the top
     np.testing.assert_allclose(lines[5].get_ydata(), [1.0, 0.875, 0.375])
     assert "none" in fig.axes[0].texts[0].get_text()      # phi never crosses 1/2
+
+
+def test_fig_scan_draws_both_passes_each_packing_and_the_interval(tmp_path):
+    """Chains on two packings, a coarse pass and a fine one: one marker series per pass, one per packing,
+    the fit and the P_1/2 band spanning the profile interval."""
+    from grains.analysis import scan
+    from grains.figures import fig_scan
+    from tests.helpers import check_written
+
+    rng = np.random.default_rng(2)
+    chains = [xr.Dataset({"P_DEM": ("pulse", np.full(8, P)), "unjammed": ("pulse", rng.random(8) < (P - 10) / 4)},
+                         attrs={"seed": s, "scan_pass": step})
+              for s in (1, 2) for P, step in ((10.0, "bracket"), (14.0, "bracket"), (11.5, "refine"), (12.5, "refine"))]
+    ds = scan.threshold_stage(chains, 0.95)
+    fig = fig_scan.build(ds)
+    ax = fig.axes[0]
+    labels = ax.get_legend_handles_labels()[1]
+    assert labels[0].startswith("$P_{1/2}$") and "coarse pass, all packings" in labels and "fine pass, all packings" in labels
+    band = ax.patches[0].get_extents().transformed(ax.transData.inverted())
+    assert band.x0 == pytest.approx(float(ds.P_half_low)) and band.x1 == pytest.approx(float(ds.P_half_high))
+    check_written(tmp_path, fig, "fig_scan")

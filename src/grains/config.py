@@ -227,6 +227,13 @@ def _cross_field(config: dict) -> list[str]:
     check(not outside, "sweep.seeds", sweep["seeds"], f"each one of packing.seeds = {seeds}")
     P = sweep["P_DEM"]
     check(all(b > a for a, b in zip(P, P[1:])), "sweep.P_DEM", P, "strictly increasing")
+    if "scan" in config:
+        scan = config["scan"]
+        scan.setdefault("seeds", list(seeds))
+        outside = [s for s in scan["seeds"] if s not in seeds]
+        check(not outside, "scan.seeds", scan["seeds"], f"each one of packing.seeds = {seeds}")
+        P = scan["bracket"]["P_DEM"]
+        check(all(b > a for a, b in zip(P, P[1:])), "scan.bracket.P_DEM", P, "strictly increasing")
     model = config["model"]
     check(model["sigma_max"] > model["sigma_min"], "model.sigma_max", model["sigma_max"],
           f"> model.sigma_min = {model['sigma_min']}")

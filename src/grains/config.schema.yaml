@@ -196,6 +196,40 @@ properties:
         minItems: 2
         items: {type: number, minimum: 0}
         description: "increasing branch P_DEM (>= 0, increasing); the decreasing branch retraces it without repeating the top"
+  scan:
+    type: object
+    additionalProperties: false
+    description: "the unjamming threshold of the scene located by measurement: short chains of pulses from each packing at rest, first on a coarse bracket of amplitudes, then on amplitudes refined inside it (results/scan/, the figure fig_scan); off the scene's other stages, which name their amplitudes"
+    required: [bracket]
+    properties:
+      seeds:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: integer, minimum: 0}
+        description: "packings scanned (each one of packing.seeds; default packing.seeds); each chain starts from the packing at rest"
+      bracket:
+        type: object
+        additionalProperties: false
+        required: [P_DEM]
+        description: "the coarse pass: it must contain an amplitude where no pulse unjams and, above it, one where every pulse does"
+        properties:
+          P_DEM:
+            type: array
+            minItems: 2
+            items: {type: number, exclusiveMinimum: 0}
+            description: "amplitudes of the coarse pass (> 0, increasing)"
+          n_pulses: {type: integer, minimum: 1, default: 4, description: "pulses per chain of the coarse pass, >= 1"}
+      refine:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: "the fine pass, inside the coarse pass's interval from its last amplitude with phi = 0 to its first with phi = 1"
+        properties:
+          n_points: {type: integer, minimum: 1, default: 4, description: "amplitudes of the fine pass, evenly inside that interval, >= 1"}
+          n_pulses: {type: integer, minimum: 1, default: 8, description: "pulses per chain of the fine pass, >= 1"}
+          resolution: {type: number, exclusiveMinimum: 0, default: 0.05, description: "the fine amplitudes are rounded to multiples of this, > 0"}
+      level: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.95, description: "confidence level of phi's Wilson intervals and of P_1/2's profile interval, in (0, 1)"}
   model:
     type: object
     additionalProperties: false

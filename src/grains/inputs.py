@@ -27,6 +27,7 @@ KINDS = {
     "sweep": (("phi_step", "branch", "V_norm_mean"), "a sweep summary (results/pulses/sweep/seed<k>_summary.nc)"),
     "rest": (("x_rest", "stress", "radius", "n_contacts"), "the rest states of a series (*_rest.nc)"),
     "maps": (("Pi", "sigma", "unjammed"), "the pressure maps of a series (results/stress/maps/...)"),
+    "scan chain": (("P_DEM", "unjammed"), "a chain of the threshold scan (results/scan/<pass>/P<amplitude>/...)"),
     "state or rest": (None, "a saved state (a packing, *_last.nc) or the rest states of a series (*_rest.nc)"),
     "tradeoff series": (("C", "dPi_sd", "setting"), "a series of the speed/accuracy study "
                                                     "(results/tradeoff/series/...)"),

@@ -28,3 +28,9 @@ def case_of(path) -> str:
         raise ConfigError(f"{path}: its folder {case!r} must be a case name of series.cases "
                           f"(letters, digits, _ and -), as in results/pulses/series/<case>/seed<k>_summary.nc")
     return case
+
+
+def amplitude_name(P: float) -> str:
+    """The file-name form of an amplitude (``results/scan/<pass>/P<amplitude>/``): the shortest decimal of
+    P (``12``, ``12.35``)."""
+    return f"{float(P):g}"

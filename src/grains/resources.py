@@ -32,7 +32,7 @@ SAFETY_MEM = 2.0
 
 def pulses_per_job(config: dict, stage: str) -> int:
     """Pulses one job of a stage runs: single 1, series series.n_pulses, sweep n_per_step per step of
-    its sweep.cycles cycles."""
+    its sweep.cycles cycles, a chain of the scan's pass ``bracket`` or ``refine`` its n_pulses."""
     if stage == "single":
         return 1
     if stage == "series":
@@ -40,7 +40,9 @@ def pulses_per_job(config: dict, stage: str) -> int:
     if stage == "sweep":
         sweep = config["sweep"]
         return sweep["n_per_step"] * len(sweep_amplitudes(sweep["P_DEM"], sweep.get("cycles", 1))[0])
-    raise ValueError(f"stage = {stage!r}: must be one of 'single', 'series', 'sweep'")
+    if stage in ("bracket", "refine"):   # a chain of the threshold scan's pass
+        return config["scan"][stage]["n_pulses"]
+    raise ValueError(f"stage = {stage!r}: must be one of 'single', 'series', 'sweep', 'bracket', 'refine'")
 
 
 def grain_steps(config: dict, stage: str) -> float:

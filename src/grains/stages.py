@@ -74,6 +74,30 @@ def _series_case(config, o):
     return {"P_DEM": _entry(config["series"]["cases"], "series.cases", "--case", o["case"]), "n_pulses": config["series"]["n_pulses"]}
 
 
+def _scan(config):
+    if "scan" not in config:
+        raise ConfigError("the config has no scan section; expected one for the threshold scan (config/README.md)")
+    return config["scan"]
+
+
+def _scan_case(config, o):
+    """{"P_DEM", "n_pulses"} of one chain of the scan: a bracket amplitude by its name, a refine one any P > 0."""
+    scan = _scan(config)
+    step = _entry({p: p for p in ("bracket", "refine")}, "the scan's passes", "--scan_pass", o["scan_pass"])
+    if step == "bracket":
+        P = _entry({paths.amplitude_name(p): p for p in scan["bracket"]["P_DEM"]}, "scan.bracket.P_DEM", "--amplitude",
+                   o["amplitude"])
+    else:
+        try:
+            P = float(o["amplitude"])
+        except (TypeError, ValueError):
+            P = float("nan")
+        if not P > 0:
+            raise ConfigError(f"--amplitude {o['amplitude']!r}: must be a number > 0 (an amplitude of the fine pass)")
+    n_pulses = scan["bracket"]["n_pulses"] if step == "bracket" else scan["refine"]["n_pulses"]
+    return {"P_DEM": float(P), "n_pulses": int(n_pulses), "scan_pass": step}
+
+
 def _setting(config, o):
     from grains.tradeoff import knobs
 
@@ -96,6 +120,14 @@ STAGES = {s.name: s for s in (
           "grains.stages:_sweep",
           lambda c, o: {"dem": c["dem"], "pulses": c["pulses"], "sweep": _without(c["sweep"], "seeds")},
           ("seed",), dem=True, resumable=True),
+    Stage("scan-chain", "a short chain of pulses at one amplitude of the threshold scan", ("packing",), ("chain",),
+          "grains.stages:_scan_chain", lambda c, o: {"dem": c["dem"], "pulses": c["pulses"], "case": _scan_case(c, o)},
+          ("scan_pass", "amplitude", "seed"), dem=True, resumable=True),
+    Stage("scan-bracket", "the threshold scan's coarse pass and the amplitudes of its fine pass", ("chains+",),
+          ("bracket",), "grains.stages:_scan_bracket",
+          lambda c, o: {"refine": _scan(c)["refine"], "level": _scan(c)["level"]}),
+    Stage("scan-threshold", "phi(P_DEM) and P_1/2 of the threshold scan", ("chains+",), ("threshold",),
+          "grains.stages:_scan_threshold", lambda c, o: {"level": _scan(c)["level"]}),
     Stage("phi", "phi(P_DEM) from the series summaries (Fig. 4(c))", ("summaries+",), ("phi",),
           "grains.stages:_phi"),
     Stage("hysteresis", "the sweeps' measured cycle, pooled over packings (Fig. 5)", ("sweeps+",), ("hysteresis",),
@@ -188,6 +220,8 @@ FIGURES = {f.name: f for f in (
            "grains.figures.fig_model_study:build", ("parameters", "distributions"), "model"),
     Figure("fig_model_fit", "the two-state model fitted to the DEM's pulse outcomes",
            "grains.figures.fig_model_fit:build", ("fit",), "model"),
+    Figure("fig_scan", "the threshold scan: phi(P_DEM) of short chains, P_1/2 with its interval",
+           "grains.figures.fig_scan:build", ("scan",)),
     Figure("fig_tradeoff", "speed against accuracy: cost and error of each knob",
            "grains.figures.fig_tradeoff:build", ("table", "statistics"), "Trade-off"),
 )}
@@ -313,6 +347,27 @@ def _sweep(inp, p, o):
 
     return sweep_stage(inputs.read(inp["packing"], "state", p["dem"]), p["dem"], p["pulses"], p["sweep"], threads=o.get("threads", 1),
                        checkpoint=o.get("checkpoint"))
+
+
+def _scan_chain(inp, p, o):
+    from grains.pulses.series import series_stage
+
+    summary = series_stage(inputs.read(inp["packing"], "state", p["dem"]), p["dem"], p["pulses"], p["case"],
+                           threads=o.get("threads", 1), checkpoint=o.get("checkpoint"))[0]
+    summary.attrs.update(title="Threshold scan: one chain of pulses", scan_pass=p["case"]["scan_pass"])
+    return summary
+
+
+def _scan_bracket(inp, p, o):
+    from grains.analysis import scan
+
+    return scan.bracket_stage([inputs.read(f, "scan chain") for f in inp["chains"]], p["refine"], p["level"])
+
+
+def _scan_threshold(inp, p, o):
+    from grains.analysis import scan
+
+    return scan.threshold_stage([inputs.read(f, "scan chain") for f in inp["chains"]], p["level"])
 
 
 def _phi(inp, p, o):

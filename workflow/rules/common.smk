@@ -3,6 +3,7 @@
 # config is layered and validated in the Snakefile.
 import json
 
+from grains import paths as grains_paths
 from grains import resources as grains_resources
 from grains import stages as grains_stages
 from grains.tradeoff import knobs as tradeoff_knobs
@@ -107,6 +108,33 @@ def series_file(regime, kind):
 
 def regime_maps(regime):
     return f"results/stress/maps/{regime_case(regime)}/seed{seed()}.nc"
+
+
+# ------------------------------------------------------------------ threshold scan (scan.smk)
+def scan_chains(scan_pass, amplitudes):
+    return expand(
+        "results/scan/{scan_pass}/P{amplitude}/seed{seed}.nc",
+        scan_pass=scan_pass,
+        amplitude=[grains_paths.amplitude_name(P) for P in amplitudes],
+        seed=config["scan"]["seeds"],
+    )
+
+
+def bracket_chains():
+    return scan_chains("bracket", config["scan"]["bracket"]["P_DEM"]) if "scan" in config else []
+
+
+def all_scan_chains(wildcards):
+    """The coarse chains and the fine ones, whose amplitudes the checkpoint scan_bracket picked."""
+    from grains import io
+
+    with io.read(checkpoints.scan_bracket.get().output[0]) as ds:
+        fine = ds.refine_P_DEM.values.tolist()
+    return bracket_chains() + scan_chains("refine", fine)
+
+
+def scan_job(key):
+    return lambda wildcards: dem_job(wildcards.scan_pass)[key]
 
 
 # ------------------------------------------------------------------ speed/accuracy study (tradeoff.smk)

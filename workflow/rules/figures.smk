@@ -1,6 +1,7 @@
 # Stage 6: one plot rule per figure of the table grains.stages.FIGURES (builder, inputs, caption),
 # made in one loop; FIGURE_INPUTS says which files each figure's inputs are. Each figure reads only
-# the small datasets it draws and writes PDF + PNG; fig_tradeoff is on demand (tradeoff.smk).
+# the small datasets it draws and writes PDF + PNG; fig_tradeoff is on demand (tradeoff.smk),
+# fig_scan made where the config has a scan section.
 
 FIGURE_INPUTS = {
     "fig1b_profiles": {"profiles": "results/acoustics/profiles.nc"},
@@ -30,12 +31,17 @@ FIGURE_INPUTS = {
         "distributions": "results/model/distribution_study.nc",
     },
     "fig_model_fit": {"fit": "results/model/dem_fit.nc"},
+    "fig_scan": {"scan": "results/scan/threshold.nc"},
     "fig_tradeoff": {
         "table": "results/tradeoff/tradeoff.nc",
         "statistics": "results/tradeoff/pulse_statistics.nc",
     },
 }
-MAIN_FIGURES = [name for name in grains_stages.FIGURES if name != "fig_tradeoff"]
+MAIN_FIGURES = [
+    name
+    for name in grains_stages.FIGURES
+    if name != "fig_tradeoff" and (name != "fig_scan" or "scan" in config)
+]
 
 
 for fig in grains_stages.FIGURES.values():

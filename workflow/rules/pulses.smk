@@ -62,7 +62,8 @@ rule run_amplitude_sweep:
         "results/logs/run_amplitude_sweep/seed{seed}.log",
     benchmark:
         "results/benchmarks/run_amplitude_sweep/seed{seed}.tsv"
-    # the longest jobs of the DAG (two cycles of 85 pulses by default): started first, none is left alone at the end
+    # the longest job of the DAG: started as soon as its packing is (make_packing has priority 2), so that
+    # it never runs alone at the end
     priority: 1
     threads: config["execution"]["dem_threads"]
     resources:

@@ -26,6 +26,9 @@ series:
 sweep:
   n_per_step: 2
   P_DEM: [1.5, 3.0]
+scan:
+  bracket: {P_DEM: [0.5, 3.0, 8.0], n_pulses: 2}
+  refine: {n_points: 2, n_pulses: 2}
 model: {n_pulses: 200, n_realizations: 4, n_sigma: 21, cycle_realizations: 10}
 acoustics: {n_P: 11}
 stress:
