@@ -1,6 +1,7 @@
-"""Code hashes from imports (grains._source, grains.stages): a rule's hash covers the stage table and
-the import closure of what its stage's adapter imports, read from the source, so an edit to any
-module a stage runs reruns it, and an edit to another does not. The drift of the hand-kept lists
+"""Code hashes from imports (grains._source, grains.stages): a rule's hash covers its stage's adapter
+in the stage table, the table's run(), and the import closure of what the adapter imports, read from
+the source, so an edit to any module a stage runs reruns it, and an edit to another module or to
+another stage's entry does not. The drift of the hand-kept lists
 (stress maps without dem/walls.py, no list naming units.py) cannot recur."""
 
 import shutil
@@ -58,3 +59,25 @@ def test_a_new_lazy_import_joins_the_closure(package_copy):
     assert "grains.figures.style" not in closure("phi")
     _append(package_copy / "analysis" / "fluidized.py", "\n\ndef _later():\n    from grains.figures import style\n")
     assert "grains.figures.style" in closure("phi")
+
+
+def test_another_stage_s_entry_or_adapter_leaves_a_stage_s_hash_alone(package_copy):
+    """Adding a stage to the table (an entry and an adapter) reruns no other stage; editing a stage's
+    own adapter or run() reruns it; a comment in the adapter does not."""
+    table = package_copy / "stages.py"
+    before = {s: stages.stage(s).code() for s in ("single-pulse", "phi")}
+    fig = stages.figure("fig4_intermittency").code()
+    text = table.read_text()
+    text = text.replace("def _phi(inp, p, o):", "def _new_stage(inp, p, o):\n    return None\n\n\ndef _phi(inp, p, o):")
+    text = text.replace('STAGES = {s.name: s for s in (', 'STAGES = {s.name: s for s in (\n    Stage("new", "a new stage", (), ("x",), "grains.stages:_new_stage"),')
+    table.write_text(text)
+    assert {s: stages.stage(s).code() for s in before} == before
+    assert stages.figure("fig4_intermittency").code() == fig
+    table.write_text(text.replace("def _phi(inp, p, o):\n", "def _phi(inp, p, o):\n    # a comment\n"))
+    assert stages.stage("phi").code() == before["phi"]
+    table.write_text(text.replace("def _phi(inp, p, o):\n", "def _phi(inp, p, o):\n    assert inp\n"))
+    assert stages.stage("phi").code() != before["phi"]
+    assert stages.stage("single-pulse").code() == before["single-pulse"]
+    table.write_text(text.replace("    inputs.check_writable(outputs)\n    out = _function",
+                                  "    inputs.check_writable(outputs)\n    LOG.debug(name)\n    out = _function"))
+    assert stages.stage("single-pulse").code() != before["single-pulse"]

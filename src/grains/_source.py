@@ -97,11 +97,24 @@ def function_imports(module: str, function: str) -> set[str]:
     return imports_of(ast.unparse(ast.Module(body=top + body, type_ignores=[])), module)
 
 
-def function_hash(module: str, function: str, *modules: str) -> str:
-    """sha256 (first 16 hex digits) of ``module``'s own source and of the import closure of what it
-    imports at its top and inside ``function``, and of ``modules``: the code a stage of a table runs
-    when the table (grains.stages) holds every stage's adapter but each adapter imports only its own."""
-    files = {module_path(module)}
+def function_hash(module: str, function: str, *modules: str, shared: tuple[str, ...] = ()) -> str:
+    """sha256 (first 16 hex digits) of ``module``'s top-level imports and the source of ``function`` (and
+    of the module's functions named in ``shared``), of the import closure of what they import, and of
+    ``modules``: the code a stage of a table runs when the table (grains.stages) holds every stage's
+    adapter but each adapter imports only its own. The rest of ``module`` (the other adapters, the
+    table's entries, whose parameters Snakemake compares as params) is left out, so that adding or
+    editing one stage reruns no other; comments and blank lines in ``function`` do not count."""
+    tree = ast.parse(module_path(module).read_text())
+    names = (function, *shared)
+    own = [n for n in tree.body if isinstance(n, (ast.Import, ast.ImportFrom))
+           or (isinstance(n, ast.FunctionDef) and n.name in names)]
+    missing = set(names) - {n.name for n in own if isinstance(n, ast.FunctionDef)}
+    if missing:
+        raise ValueError(f"{module} defines no function {sorted(missing)}")
+    files = set()
     for mod in function_imports(module, function) | set(modules):
         files |= {module_path(m) for m in import_closure(mod)}
-    return _digest(files)
+    files.discard(module_path(module))
+    h = hashlib.sha256(ast.unparse(ast.Module(body=own, type_ignores=[])).encode())
+    h.update(_digest(files).encode())
+    return h.hexdigest()[:16]

@@ -52,10 +52,11 @@ class Stage:
     resumable: bool = False    # keeps a checkpoint after every pulse and resumes from it
 
     def code(self) -> str:
-        """Hash of the source this stage runs: this table and the import closure of what its adapter
-        imports (grains._source.function_hash), read without importing it. The rule's ``code`` param:
-        editing a module the stage runs reruns it; editing another does not."""
-        return function_hash(__name__, self.run.split(":")[1])
+        """Hash of the source this stage runs: its adapter, :func:`run` (which writes its outputs) and the
+        import closure of what the adapter imports (grains._source.function_hash), read without importing
+        it. The rule's ``code`` param: editing a module the stage runs, its adapter or run reruns it;
+        editing another module, or another stage's entry or adapter, does not."""
+        return function_hash(__name__, self.run.split(":")[1], shared=("run",))
 
     def params(self, config: dict, **options) -> dict:
         """The parameters of one job of this stage (canonical JSON of it is the rule's ``settings`` param)."""
@@ -102,7 +103,8 @@ def _setting(config, o):
     from grains.tradeoff import knobs
 
     if "tradeoff" not in config:
-        raise ConfigError("the config has no tradeoff section; expected one for the speed/accuracy study")
+        raise ConfigError("the config has no tradeoff section; expected one for the speed/accuracy study (the "
+                          "1,000-grain scene's: snakemake --cores 2 --configfile config/small.yaml tradeoff)")
     _entry(knobs.settings(config["tradeoff"]), "the settings of tradeoff.knobs", "--setting", o["setting"])
     return {"setting": knobs.setting_config(config, o["setting"]), "label": knobs.label(config, o["setting"])}
 
