@@ -45,6 +45,11 @@ include: "workflow/rules/view.smk"
 include: "workflow/rules/tradeoff.smk"
 
 
+if "publish" in config:
+
+    include: "workflow/rules/publish.smk"
+
+
 onstart:
     warmup_kernels()
 

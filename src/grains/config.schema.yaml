@@ -230,6 +230,13 @@ properties:
           n_pulses: {type: integer, minimum: 1, default: 8, description: "pulses per chain of the fine pass, >= 1"}
           resolution: {type: number, exclusiveMinimum: 0, default: 0.05, description: "the fine amplitudes are rounded to multiples of this, > 0"}
       level: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.95, description: "confidence level of phi's Wilson intervals and of P_1/2's profile interval, in (0, 1)"}
+  publish:
+    type: object
+    additionalProperties: false
+    required: [folder]
+    description: "the default run's figures (PNG) and the small datasets they are drawn from, copied with their provenance into a folder the repository tracks (config/config.yaml only)"
+    properties:
+      folder: {type: string, pattern: "^results/[A-Za-z0-9_-]+$", description: "the folder, results/<name> (letters, digits, _ and -)"}
   model:
     type: object
     additionalProperties: false

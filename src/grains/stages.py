@@ -50,6 +50,7 @@ class Stage:
     options: tuple[str, ...] = ()
     dem: bool = False          # a DEM job: runs on execution.dem_threads threads, records its packing seed
     resumable: bool = False    # keeps a checkpoint after every pulse and resumes from it
+    on_demand: bool = False    # not part of the default run's result: run_codes leaves it out
 
     def code(self) -> str:
         """Hash of the source this stage runs: its adapter, :func:`run` (which writes its outputs) and the
@@ -130,6 +131,9 @@ STAGES = {s.name: s for s in (
           lambda c, o: {"refine": _scan(c)["refine"], "level": _scan(c)["level"]}),
     Stage("scan-threshold", "phi(P_DEM) and P_1/2 of the threshold scan", ("chains+",), ("threshold",),
           "grains.stages:_scan_threshold", lambda c, o: {"level": _scan(c)["level"]}),
+    Stage("publish", "the default run's figures and small datasets, copied with their provenance",
+          ("files+",), ("provenance",), "grains.stages:_publish",
+          lambda c, o: {"config": c, "codes": run_codes(c), "folder": c["publish"]["folder"]}, on_demand=True),
     Stage("phi", "phi(P_DEM) from the series summaries (Fig. 4(c))", ("summaries+",), ("phi",),
           "grains.stages:_phi"),
     Stage("hysteresis", "the sweeps' measured cycle, pooled over packings (Fig. 5)", ("sweeps+",), ("hysteresis",),
@@ -158,20 +162,20 @@ STAGES = {s.name: s for s in (
     Stage("force-field", "the focused force on two planes, in dB (Fig. 2(b))", (), ("field",),
           "grains.stages:_force_field", lambda c, o: {"dem": c["dem"]}),
     Stage("export", "a saved state to extended XYZ or legacy VTK", ("state",), ("view",), "grains.stages:_export",
-          options=("pulse",)),
+          options=("pulse",), on_demand=True),
     Stage("tradeoff-packing", "the packing of one setting of the speed/accuracy study", (), ("packing",),
           "grains.stages:_tradeoff_packing", lambda c, o: {**_setting(c, o), "seed": _packing_seed(c, o)},
-          ("setting",), dem=True),
+          ("setting",), dem=True, on_demand=True),
     Stage("tradeoff-series", "the series of one setting and amplitude of the study", ("packing",), ("series",),
           "grains.stages:_tradeoff_series",
           lambda c, o: {**_setting(c, o),
                         "P_DEM": _entry(c["tradeoff"]["pulses"]["amplitudes"], "tradeoff.pulses.amplitudes",
                                         "--amplitude", o["amplitude"]),
                         "n_pulses": c["tradeoff"]["pulses"]["n_pulses"], "maps": c["stress"]["maps"]},
-          ("setting", "amplitude"), dem=True),
+          ("setting", "amplitude"), dem=True, on_demand=True),
     Stage("tradeoff-collect", "cost and error of every setting of the study", ("packings+", "series+", "main+"),
           ("table", "statistics"), "grains.stages:_tradeoff_collect",
-          lambda c, o: {"config": {k: c[k] for k in ("dem", "packing", "pulses", "series", "tradeoff")}}),
+          lambda c, o: {"config": {k: c[k] for k in ("dem", "packing", "pulses", "series", "tradeoff")}}, on_demand=True),
 )}
 
 
@@ -227,6 +231,16 @@ FIGURES = {f.name: f for f in (
     Figure("fig_tradeoff", "speed against accuracy: cost and error of each knob",
            "grains.figures.fig_tradeoff:build", ("table", "statistics"), "Trade-off"),
 )}
+
+
+def run_codes(config: dict) -> dict:
+    """{"stage:<name>" / "figure:<name>": code hash} of every stage and figure the default target of
+    ``config`` runs (the scan's where it has a scan section; nothing on demand)."""
+    codes = {f"stage:{s.name}": s.code() for s in STAGES.values()
+             if not s.on_demand and (not s.name.startswith("scan-") or "scan" in config)}
+    codes.update({f"figure:{f.name}": f.code() for f in FIGURES.values()
+                  if f.name != "fig_tradeoff" and (f.name != "fig_scan" or "scan" in config)})
+    return codes
 
 
 def _function(target: str):
@@ -370,6 +384,14 @@ def _scan_threshold(inp, p, o):
     from grains.analysis import scan
 
     return scan.threshold_stage([inputs.read(f, "scan chain") for f in inp["chains"]], p["level"])
+
+
+def _publish(inp, p, o):
+    from grains import publish
+
+    record, *copies = o["outputs"]
+    ds = publish.publish(inp["files"], copies, p["codes"], p["config"], p["folder"])
+    io.write(ds, record)
 
 
 def _phi(inp, p, o):

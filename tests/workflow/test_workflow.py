@@ -16,7 +16,7 @@ import xarray as xr
 from tests.workflow.tiny import NOTHING, ROOT, SNAKEMAKE, copy_repo, planned, snakemake
 
 FIGURES = ["fig1b_profiles", "fig2_packing", "fig3_unjamming", "fig4_intermittency", "fig5_hysteresis",
-           "fig6_chains", "fig7_stats", "fig8_model", "fig_acoustic_forces", "fig_model_study", "fig_model_fit"]
+           "fig6_chains", "fig7_stats", "fig8_model", "fig_acoustic_forces", "fig_model_study", "fig_model_fit", "fig_scan"]
 
 pytestmark = pytest.mark.slow
 
@@ -35,6 +35,24 @@ def test_tiny_run_makes_every_figure_and_cf_datasets(tiny):
         assert "grains_source_hash" in ds.attrs and "package_versions" in ds.attrs, path.name
         ds.close()
     assert not any((tiny / "results" / "checkpoints").rglob("*.nc"))  # removed on success
+
+
+def test_tiny_run_publishes_its_figures_and_data_with_their_provenance(tiny):
+    """publish_results copies every main figure's PNG and its datasets; the record matches the copy's code
+    and config (the check tests/test_published.py makes of the committed folder)."""
+    import json
+
+    from grains import config as grains_config
+    from grains import io, publish, stages
+
+    config = grains_config.load(tiny / "config" / "config.yaml")
+    folder = tiny / config["publish"]["folder"]
+    assert publish.stale(folder, stages.run_codes(config), config) == []   # the copy's source is this one's
+    codes = json.loads(io.read(folder / publish.PROVENANCE).attrs["codes"])
+    assert {f"figure:{name}" for name in FIGURES} <= set(codes)
+    for name in FIGURES:
+        assert (folder / "figures" / f"{name}.png").read_bytes() == (tiny / "results" / "figures" / f"{name}.png").read_bytes()
+    assert (folder / "statistics" / "map_statistics.nc").is_file() and not (folder / "packing").exists()
 
 
 def test_unchanged_rerun_does_nothing(tiny):
@@ -166,8 +184,8 @@ def test_tradeoff_study_runs_on_demand_only(tiny, tmp_path):
     assert jobs == {"tradeoff_collect": 1, "plot_fig_tradeoff": 1, "tradeoff": 1}
 
 
-def test_default_tradeoff_plans_one_job_per_setting_and_amplitude(tmp_path):
-    repo = copy_repo(tmp_path, ROOT / "config" / "config.yaml")
+def test_small_scenes_tradeoff_plans_one_job_per_setting_and_amplitude(tmp_path):
+    repo = copy_repo(tmp_path, ROOT / "config" / "small.yaml")
     jobs = planned(snakemake(repo, "-n", "tradeoff"))
     assert jobs["tradeoff_packing"] == 21 and jobs["tradeoff_series"] == 19 * 5
 

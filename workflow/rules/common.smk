@@ -85,7 +85,27 @@ def figure_files():
 
 
 def all_targets():
-    return packing_files() + figure_files() + ["results/statistics/structure.nc"]
+    published = [f"{config['publish']['folder']}/provenance.nc"] if "publish" in config else []
+    return packing_files() + figure_files() + ["results/statistics/structure.nc"] + published
+
+
+def published_sources():
+    """What publish_results copies: the main figures' PNGs, the datasets they are drawn from and the
+    pulse summaries, minus the packings (restart states, 1-2 MB each at 7,500 grains)."""
+    data = {
+        f
+        for name in MAIN_FIGURES
+        for files in FIGURE_INPUTS[name].values()
+        for f in ([files] if isinstance(files, str) else files)
+    }
+    data |= set(series_summaries()) | set(sweep_summaries())
+    data = {f for f in data if not f.startswith("results/packing/")}
+    return sorted(data) + [f"results/figures/{name}.png" for name in sorted(MAIN_FIGURES)]
+
+
+def published_copy(path):
+    """Where publish_results copies ``results/<path>``: ``<publish.folder>/<path>``."""
+    return f"{config['publish']['folder']}/{path.removeprefix('results/')}"
 
 
 def warmup_kernels():

@@ -27,6 +27,7 @@ sweep:
   n_per_step: 2
   P_DEM: [1.5, 3.0]
 scan:
+  seeds: [1]
   bracket: {P_DEM: [0.5, 3.0, 8.0], n_pulses: 2}
   refine: {n_points: 2, n_pulses: 2}
 model: {n_pulses: 200, n_realizations: 4, n_sigma: 21, cycle_realizations: 10}
@@ -47,3 +48,4 @@ tradeoff:
     n_pulses: 2
     stats: high
     N: [1, 2, 3]
+publish: {folder: results/published}

@@ -1,0 +1,78 @@
+"""The default run's result, kept in the repository: the figures as PNG and the small datasets they are
+drawn from, copied into one tracked folder with a provenance record, ``provenance.nc``, that says what
+made them: the code hash of every stage and figure of the run, the layered config, the git description
+and the package versions, and the sha256 of every copied file.
+
+:func:`stale` compares such a folder with the present code and config: a reader (or the test of the
+folder) learns whether the committed pictures are those the present code would draw.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import shutil
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+from grains import io
+from grains.errors import FileError
+from grains.io import plain
+
+PROVENANCE = "provenance.nc"
+
+
+def sha256(path) -> str:
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+
+
+def publish(sources: list, targets: list, codes: dict, config: dict, folder) -> xr.Dataset:
+    """Copy each file of ``sources`` to the path of ``targets`` at the same place (atomically: temporary
+    name, then rename) and return the provenance record of the copies, to be written to
+    ``folder/provenance.nc``. ``codes``: {"stage:<name>" or "figure:<name>": code hash} of the run."""
+    folder = Path(folder)
+    names = []
+    for src, dst in zip(sources, targets, strict=True):
+        dst = Path(dst)
+        dst.parent.mkdir(parents=True, exist_ok=True)
+        tmp = dst.with_name(f".{dst.name}.tmp")
+        shutil.copyfile(src, tmp)
+        tmp.replace(dst)
+        names.append(dst.relative_to(folder).as_posix())
+    ds = xr.Dataset(
+        {
+            "sha256": ("file", np.array([sha256(folder / n) for n in names]), plain("sha256 of the file")),
+            "source": ("file", np.array([str(s) for s in sources]), plain("the run's file it is a copy of")),
+        },
+        coords={"file": ("file", np.array(names), plain("path in this folder"))},
+    )
+    ds.attrs.update(io.provenance({"config": config}, title="The default run's committed result",
+                                  extra={"codes": codes}))
+    return ds
+
+
+def stale(folder, codes: dict, config: dict) -> list[str]:
+    """What in a committed folder the present code and config would not make again, one line each: a
+    stage or figure whose code hash differs (or that the record does not know), a config that differs,
+    a file whose bytes differ from the record's sha256 or that is missing. Empty when the folder is the
+    present code's result."""
+    folder = Path(folder)
+    record = folder / PROVENANCE
+    if not record.is_file():
+        raise FileError(f"{record}: no such file; the folder holds no committed result (make run writes it)")
+    ds = io.read(record)
+    made = json.loads(ds.attrs["codes"])
+    out = [f"{name}: made by code {made.get(name, 'absent')}, the present code is {code}"
+           for name, code in sorted(codes.items()) if made.get(name) != code]
+    out += [f"{name}: in the record, not a stage or figure of the present run" for name in sorted(set(made) - set(codes))]
+    if json.loads(ds.attrs["params"])["config"] != json.loads(io.canonical_json(config)):
+        out.append("the config: the record's differs from the present config/config.yaml")
+    for name, digest in zip(ds.file.values, ds.sha256.values):
+        path = folder / str(name)
+        if not path.is_file():
+            out.append(f"{name}: in the record, missing from the folder")
+        elif sha256(path) != digest:
+            out.append(f"{name}: its bytes differ from the record's sha256")
+    return out

@@ -1,0 +1,52 @@
+"""The committed result (grains.publish): copies with their sha256 and the run's code and config, and
+stale() naming every way a folder differs from what the present code and config would make."""
+
+import numpy as np
+import pytest
+import xarray as xr
+
+from grains import io, publish
+from grains.errors import FileError
+from grains.io import plain
+
+
+@pytest.fixture
+def folder(tmp_path):
+    src = tmp_path / "results"
+    io.write(xr.Dataset({"a": ("n", np.arange(3.0), plain("a number"))}), src / "statistics" / "phi.nc")
+    (src / "figures").mkdir()
+    (src / "figures" / "fig.png").write_bytes(b"\x89PNG fake")
+    out = src / "paper-scene"
+    sources = [src / "statistics" / "phi.nc", src / "figures" / "fig.png"]
+    targets = [out / "statistics" / "phi.nc", out / "figures" / "fig.png"]
+    codes = {"stage:phi": "aaaa", "figure:fig": "bbbb"}
+    config = {"dem": {"dt": 2.0e-3}}
+    io.write(publish.publish(sources, targets, codes, config, out), out / publish.PROVENANCE)
+    return out, codes, config
+
+
+def test_a_fresh_copy_is_not_stale_and_its_record_names_every_file(folder):
+    out, codes, config = folder
+    assert publish.stale(out, codes, config) == []
+    record = io.read(out / publish.PROVENANCE)
+    assert record.file.values.tolist() == ["statistics/phi.nc", "figures/fig.png"]
+    assert record.sha256.values[1] == publish.sha256(out / "figures" / "fig.png")
+    assert io.read(out / "statistics" / "phi.nc").a.values.tolist() == [0.0, 1.0, 2.0]
+
+
+def test_every_difference_is_named(folder):
+    out, codes, config = folder
+    (out / "figures" / "fig.png").write_bytes(b"\x89PNG other")
+    (out / "statistics" / "phi.nc").unlink()
+    found = publish.stale(out, {"stage:phi": "cccc", "stage:new": "dddd"}, {"dem": {"dt": 5.0e-4}})
+    assert found == ["stage:new: made by code absent, the present code is dddd",
+                     "stage:phi: made by code aaaa, the present code is cccc",
+                     "figure:fig: in the record, not a stage or figure of the present run",
+                     "the config: the record's differs from the present config/config.yaml",
+                     "statistics/phi.nc: in the record, missing from the folder",
+                     "figures/fig.png: its bytes differ from the record's sha256"]
+
+
+def test_a_folder_without_a_record_is_refused_by_name(tmp_path):
+    with pytest.raises(FileError, match="provenance.nc: no such file"):
+        publish.stale(tmp_path, {}, {})
