@@ -1,77 +1,57 @@
-# Default configuration: what `snakemake --cores 2` runs; the whole DAG (43 jobs) took 20 min 18 s on this
-# 2-core machine (idle, numba cache warm). A reduced scene of the paper (Sec. II.D), chosen from measurements (README: "Scale"):
-# 1,000 grains in a 6 x 12 x 24 box (a pile about 13 d high instead of ~33 d), the paper's contact law,
-# time step and focal spot, T_on = 2 instead of ~10. The regimes sit at lower amplitudes than the
-# paper's 4.4 / 9.5 / 11: measured on this scene (20 pulses each), phi = 0 up to P_DEM = 5.5, 0.25 at
-# 5.75, 0.75 at 6.0 (intermittent), 0.95 at 6.25, 1 from 6.5 on; the sweep's second cycles show the
-# hysteresis loop (3 packings: A_phi = 0.23 +- 0.08, P+ = 6.48, P- = 6.33). Settings justified by the speed/accuracy
-# study (README "Speed against accuracy", the `tradeoff` section below).
-# Reduced units: lengths in d, masses in m, time in sqrt(d/g), forces in m g. Every key is checked
-# against src/grains/config.schema.yaml; floats carry a dot (1.0e+4) so YAML reads them as numbers.
+# Default configuration, what `snakemake --cores 2` (`make run`) runs: the paper's scene (Sec. II.D) with
+# reduced statistics. 7,500 grains in the 10 x 20 x 50 box (a pile about 33 d high), the paper's contact law
+# and focal spot, T_on = 10 sqrt(d/g); dt = 2e-3 (the paper's 5e-4 gives the same phi, V, <C> and sd(dPi) on
+# this scene within their intervals, at a quarter of the cost: docs/speed-accuracy.md). The amplitudes are
+# this engine's, located by the threshold scan below (results/scan/, fig_scan) and named here after it
+# ran: they sit higher than the paper's 4.4 / 9.5 / 11 (README "The paper's numbers beside ours").
+# The paper's statistics (200 rest states, N = 5 per sweep step): config/paper.yaml. The 1,000-grain scene:
+# config/small.yaml. Reduced units: lengths in d, masses in m, time in sqrt(d/g), forces in m g. Every key is
+# checked against src/grains/config.schema.yaml; floats carry a dot (1.0e+4) so YAML reads them as numbers.
 dem:
   contact: {k_n: 1.0e+4, e: 0.86, mu: 0.1, damping_t: 0.5}
-  grains: {n: 1000, d_sd: 0.11, d_min: 0.8, d_max: 1.2}
-  box: {L_x: 6.0, L_y: 12.0, L_z: 24.0}
+  grains: {n: 7500, d_sd: 0.11, d_min: 0.8, d_max: 1.2}
+  box: {L_x: 10.0, L_y: 20.0, L_z: 50.0}
   focus: {sigma_x: 1.0, sigma_y: 1.0, sigma_z: 2.5}
-  numerics: {dt: 5.0e-4, skin: 0.2, max_dt_fraction: 0.05, max_overlap: 0.25, gravity: 1.0}
+  # dt = 0.126 of the shortest collision (0.0159); max_overlap 0.4 r: near the threshold a small grain driven
+  # at ~12 sqrt(g d) overlaps its neighbour by up to 0.114 d, past 0.25 r (docs/pulses.md)
+  numerics: {dt: 2.0e-3, skin: 0.2, max_dt_fraction: 0.13, max_overlap: 0.4, gravity: 1.0}
 packing:
-  seeds: [1, 2, 3]       # series and single pulses on pulses.seed; the sweep on sweep.seeds
-  rain: {layer: 8.0, fraction: 0.2}
-  # translational rest only; 1e-2 (not 1e-3): a caged rattler can keep moving at ~2e-3 for tens of tau
-  rest: {max_speed: 1.0e-2, ke_per_grain: 1.0e-6, check_every: 0.25, hold: 2, max_time: 200.0}
+  seeds: [1, 2]          # the scan on both; series and single pulses on pulses.seed; the sweep on sweep.seeds
+  rain: {layer: 10.0, fraction: 0.2}
+  rest: {max_speed: 1.0e-2, ke_per_grain: 1.0e-6, check_every: 0.25, hold: 2, max_time: 400.0}
 execution:
-  dem_threads: 1          # 1,000 grains: two 1-thread jobs side by side beat one 2-thread job
+  dem_threads: 1         # two 1-thread jobs side by side on the 2 cores
 pulses:
   seed: 1
-  T_on: 2.0
-  frame: 0.02             # V_f frames: a grain moving > d/100 in 0.02 sqrt(d/g) (0.5 sqrt(g d)) counts
+  T_on: 10.0
+  frame: 0.02
   motion: 0.01
-  min_off: 1.0
-  rest: {max_speed: 5.0e-2, ke_per_grain: 1.0e-6, hold: 10, max_time: 60.0}   # still for 10 frames, 0.2 sqrt(d/g)
-  rest_on: {enabled: false}   # skip the force-on phase once at rest under the force (docs/pulses.md)
+  min_off: 2.0
+  rest: {max_speed: 5.0e-2, ke_per_grain: 1.0e-6, hold: 10, max_time: 100.0}
+  rest_on: {enabled: false, ke_per_grain: 1.0e-6}   # off: the skip changes phi within its noise only (docs/pulses.md)
   unjam: {distance: 1.0, count: 2}
   plane: {cell: 1.0, half_width: 0.5}
+scan:                    # 4 pulses per chain on the bracket, 8 on 4 amplitudes inside it, 2 packings
+  bracket: {P_DEM: [10.0, 12.0, 14.0, 16.0], n_pulses: 4}
+  refine: {n_points: 4, n_pulses: 8, resolution: 0.25}
 single:
-  cases: {weak: 3.0, near: 5.5, strong: 7.0}
+  cases: {P60: 6.0, P130: 13.0, P160: 16.0}
 series:
-  n_pulses: 20
-  cases: {s45: 4.5, s50: 5.0, s55: 5.5, s575: 5.75, s60: 6.0, s625: 6.25, s65: 6.5, s70: 7.0}
-  intermittent: s60
-sweep:                  # 2 cycles on each of 3 packings: the first cycle compacts a fresh rainfall packing
-  n_per_step: 5         # (its decreasing branch lies below), the second shows the loop (README "Scale")
-  cycles: 2
-  seeds: [1, 2, 3]
-  P_DEM: [5.0, 5.25, 5.5, 5.75, 6.0, 6.25, 6.5, 6.75, 7.0]
+  n_pulses: 16
+  cases: {P120: 12.0, P130: 13.0, P135: 13.5, P140: 14.0, P150: 15.0}
+  intermittent: P135
+sweep:                   # the paper's DEM: one cycle on the rainfall packing (Sec. III.C)
+  n_per_step: 4
+  seeds: [2]
+  cycles: 1
+  P_DEM: [11.0, 12.0, 13.0, 13.5, 14.0, 15.0]
 model: {seed: 1, n_pulses: 1000, n_realizations: 20, cycle_realizations: 100}
 acoustics: {P_min: 1.0e+4, P_max: 1.0e+7, n_P: 61}
 stress:
-  regimes: {jammed: s50, intermittent: s60, fluidized: s70}
+  regimes: {jammed: P120, intermittent: P135, fluidized: P150}
   maps: {spacing: 0.5, width: 1.0}
   statistics: {bins: 60, tail_quantile: 0.9, phi_min: 0.3, focal_k: 2.0}
   chains: {x0: 0.0, half_width: 0.5}
 fit: {scale: 1.0, n_bins: 400, level: 0.95, profile: true, seed: 1, n_pulses: 1000, n_realizations: 20,
       n_P: 41, cycle_realizations: 200}
-# Speed against accuracy (README "Speed against accuracy"), off the default target:
-# `snakemake --cores 2 tradeoff`. One knob at a time around this config; each knob's errors are measured
-# against its `reference` (the converged end of the range; the closed form for e and t_c).
-tradeoff:
-  seed: 1
-  open_dt_fraction: 0.3
-  knobs:
-    seed: {values: [2, 3], reference: 1}                                   # other packings: the noise floor
-    dt: {values: [1.25e-4, 2.5e-4, 1.0e-3, 2.0e-3, 2.5e-3, 4.0e-3], reference: 1.25e-4}
-    k_n: {values: [3.0e+4, 1.0e+5], reference: 1.0e+5}   # dt scaled as k_n^-1/2; below 1e4 the rain trips the overlap guard
-    n: {values: [500, 2000], reference: 2000}                             # column height, L_z scaled
-    L_x: {values: [4.0, 8.0], reference: 8.0}                              # L_y = 2 L_x, height kept
-    skin: {values: [0.05, 0.1, 0.4, 0.8], reference: 0.2}
-    rest: {values: [3.0e-2, 5.0e-3], reference: 5.0e-3}        # below ~3e-3 a rattler never stops
-    T_on: {values: [1.0, 4.0], reference: 4.0}
-    pulse_rest: {values: [1.0e-1, 2.0e-2], reference: 2.0e-2}
-    rest_on: {values: [1.0e-2, 3.0e-2], reference: 0.0}       # the skip on; 0: off, as the config
-  pulses:
-    knobs: [seed, dt, n, L_x, T_on, pulse_rest, rest_on]
-    amplitudes: {a500: 5.0, a575: 5.75, a650: 6.5, a725: 7.25, a800: 8.0}
-    n_pulses: 5
-    stats: a575
-    level: 0.95
-    N: [2, 5, 10, 20]
+publish: {folder: results/paper-scene}   # the figures and their small datasets, committed (README)

@@ -12,11 +12,11 @@ from grains import config
 from grains.errors import ConfigError
 
 ROOT = Path(__file__).resolve().parents[1]
-CONFIGS = [ROOT / "config" / "config.yaml", ROOT / "config" / "paper.yaml", ROOT / "tests" / "tiny" / "config" / "config.yaml"]
+CONFIGS = [ROOT / "config" / "config.yaml", ROOT / "config" / "small.yaml", ROOT / "config" / "paper.yaml", ROOT / "tests" / "tiny" / "config" / "config.yaml"]
 
 
-def default():
-    return yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
+def small():
+    return yaml.safe_load((ROOT / "config" / "small.yaml").read_text())
 
 
 @pytest.mark.parametrize("path", CONFIGS, ids=lambda p: p.parent.name + "/" + p.name)
@@ -35,7 +35,7 @@ def _refused(cfg, *fragments, source=None):
 
 
 def test_unknown_key_lists_the_keys_allowed_there_and_not_the_section():
-    cfg = default()
+    cfg = small()
     cfg["pulses"]["T_onn"] = 2.0
     text = _refused(cfg, "1 error in the config", "pulses.T_onn = 2.0: unknown key; allowed in pulses: seed, T_on, "
                     "frame, motion, min_off, rest, rest_on, unjam, plane")
@@ -43,14 +43,14 @@ def test_unknown_key_lists_the_keys_allowed_there_and_not_the_section():
 
 
 def test_unknown_top_level_key_does_not_dump_the_config():
-    cfg = default()
+    cfg = small()
     cfg["seriess"] = {"n_pulses": 5}
     text = _refused(cfg, "seriess = {'n_pulses': 5}: unknown key; allowed at the top level: dem, packing,")
     assert len(text) < 400 and "s625" not in text and "k_n" not in text
 
 
 def test_every_schema_error_is_reported_at_once_each_with_its_path():
-    cfg = default()
+    cfg = small()
     cfg["dem"]["contact"]["e"] = 1.3
     cfg["pulses"]["T_onn"] = 2.0
     cfg["series"]["cases"]["bad name"] = 5.0
@@ -63,7 +63,7 @@ def test_every_schema_error_is_reported_at_once_each_with_its_path():
 
 
 def test_cross_field_errors_are_reported_at_once():
-    cfg = default()
+    cfg = small()
     cfg["series"]["intermittent"] = "nowhere"
     cfg["sweep"]["P_DEM"] = [4.0, 3.0]
     cfg["model"]["sigma_max"] = 0.1
@@ -72,7 +72,7 @@ def test_cross_field_errors_are_reported_at_once():
 
 
 def test_a_long_value_is_cut():
-    cfg = default()
+    cfg = small()
     cfg["sweep"]["P_DEM"] = [float(i) for i in range(200)]
     cfg["packing"]["seeds"] = "one, two"
     text = _refused(cfg, "packing.seeds = 'one, two' is not of type 'array'")
@@ -87,7 +87,7 @@ def test_missing_sections_point_to_layering():
 
 def test_yaml_float_pitfall_is_refused_as_a_wrong_type():
     """1e4 without a dot loads as the string '1e4' in YAML 1.1."""
-    cfg = default()
+    cfg = small()
     cfg["dem"]["contact"]["k_n"] = yaml.safe_load("k: 1e4")["k"]
     _refused(cfg, "dem.contact.k_n", "'1e4'", "is not of type 'number'")
 
@@ -106,7 +106,7 @@ def test_yaml_float_pitfall_is_refused_as_a_wrong_type():
     (("sweep", "cycles"), 0, ["sweep.cycles = 0", "minimum of 1"]),
 ])
 def test_impossible_values_are_refused_with_path_value_and_range(keys, value, fragments):
-    cfg = default()
+    cfg = small()
     node = cfg
     for key in keys[:-1]:
         node = node[key]
@@ -115,7 +115,7 @@ def test_impossible_values_are_refused_with_path_value_and_range(keys, value, fr
 
 
 def test_case_names_must_be_file_name_safe():
-    cfg = default()
+    cfg = small()
     cfg["single"]["cases"] = {"5.5 pulses": 5.5}
     _refused(cfg, "single.cases: key '5.5 pulses' does not match")
 
@@ -143,14 +143,14 @@ def test_a_mapping_of_named_entries_replaces(keys):
     override = entries
     for key in reversed(keys):
         override = {key: override}
-    node = config.layer(default(), override)
+    node = config.layer(small(), override)
     for key in keys:
         node = node[key]
     assert node == entries
 
 
 def test_other_mappings_merge_key_by_key():
-    base = default()
+    base = small()
     cfg = config.layer(base, {"dem": {"box": {"L_x": 8.0}}, "stress": {"regimes": {"jammed": "s45"}},
                               "pulses": {"rest": {"hold": 5}}})
     assert cfg["dem"]["box"] == {**base["dem"]["box"], "L_x": 8.0}
@@ -163,10 +163,10 @@ def test_other_mappings_merge_key_by_key():
 def test_lists_scalars_and_null_replace_and_new_keys_are_added():
     base = paper()
     cfg = config.layer(base, {"packing": {"seeds": [4]}, "sweep": {"P_DEM": [9.0, 10.0], "seeds": [4]},
-                              "dem": {"contact": {"k_t": None}}, "tradeoff": default()["tradeoff"]})
+                              "dem": {"contact": {"k_t": None}}, "tradeoff": small()["tradeoff"]})
     assert cfg["packing"]["seeds"] == [4] and cfg["sweep"]["P_DEM"] == [9.0, 10.0]
     assert cfg["dem"]["contact"]["k_t"] is None and cfg["dem"]["contact"]["k_n"] == 1.0e+4
-    assert cfg["tradeoff"] == default()["tradeoff"] and "tradeoff" not in base
+    assert cfg["tradeoff"] == small()["tradeoff"] and "tradeoff" not in base
     assert config.layer(base, {}) == base
 
 

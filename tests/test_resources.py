@@ -20,7 +20,7 @@ def load(name: str) -> dict:
 
 
 def test_grain_step_ceilings_in_closed_form():
-    cfg = load("config.yaml")  # 1,000 grains, dt 5e-4, T_on 2, rest.max_time 60, 20 pulses, 9 sweep steps
+    cfg = load("small.yaml")  # 1,000 grains, dt 5e-4, T_on 2, rest.max_time 60, 20 pulses, 9 sweep steps
     per_pulse = 1000 * (2.0 + 60.0) / 5e-4
     assert resources.grain_steps(cfg, "single") == pytest.approx(per_pulse, rel=1e-12)
     assert resources.grain_steps(cfg, "series") == pytest.approx(20 * per_pulse, rel=1e-12)
@@ -54,4 +54,4 @@ def test_paper_requests_are_the_readme_numbers():
 
 def test_unknown_stage_is_named():
     with pytest.raises(ValueError, match="stage = 'burst'"):
-        resources.pulses_per_job(load("config.yaml"), "burst")
+        resources.pulses_per_job(load("small.yaml"), "burst")

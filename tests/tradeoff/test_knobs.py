@@ -11,7 +11,7 @@ from grains.errors import ConfigError
 from grains.tradeoff import knobs
 from tests.workflow.tiny import ROOT
 
-DEFAULT = grains_config.load(ROOT / "config" / "config.yaml")
+DEFAULT = grains_config.load(ROOT / "config" / "small.yaml")
 
 
 def collision_steps(cfg):
@@ -103,7 +103,7 @@ def test_every_setting_names_its_own_values():
 
 
 def _with(change):
-    cfg = grains_config.load(ROOT / "config" / "config.yaml")
+    cfg = grains_config.load(ROOT / "config" / "small.yaml")
     change(cfg["tradeoff"])
     return cfg
 

@@ -14,7 +14,7 @@ SNAKEMAKE = str(Path(sys.executable).with_name("snakemake"))
 NOTHING = "Nothing to be done (all requested files are present and up to date)."
 
 
-SHIPPED = ("config/config.yaml", "config/paper.yaml", "tests/tiny/config/config.yaml")
+SHIPPED = ("config/config.yaml", "config/small.yaml", "config/paper.yaml", "tests/tiny/config/config.yaml")
 
 
 def copy_repo(dest: Path, config: Path | None = None, shipped: bool = False) -> Path:
