@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import logging
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -127,7 +128,8 @@ def sweep_amplitudes(P_up, cycles: int = 1) -> tuple[np.ndarray, np.ndarray, np.
 
 
 def run_pulse(sim, P_DEM: float, proto: PulseProtocol, field: fluidized.PlaneField | None = None,
-              trace: bool = False, progress: bool = False) -> dict:
+              trace: bool = False, progress: bool = False,
+              on_frame: Callable[[int, bool], None] | None = None) -> dict:
     """One pulse on a packing at rest (``sim``: a :class:`grains.dem.integrate.Simulation`); leaves
     ``sim`` at rest with the force off.
 
@@ -154,6 +156,8 @@ def run_pulse(sim, P_DEM: float, proto: PulseProtocol, field: fluidized.PlaneFie
         times.append(sim.t - t0)
         V_f.append(float(np.sum(volume[mask])))
         x_prev = sim.x.copy()
+        if on_frame is not None:
+            on_frame(len(times), force_on)
 
     sim.F = amplitude_force(P_DEM)
     wall0, every = time.perf_counter(), max(1, proto.on_frames // 10)
