@@ -216,6 +216,9 @@ def _cross_field(config: dict) -> list[str]:
         _gathered(problems, proto.frame_steps, dem.numerics.dt)
     seeds = config["packing"]["seeds"]
     check(pulses["seed"] in seeds, "pulses.seed", pulses["seed"], f"one of packing.seeds = {seeds}")
+    movie, single = config["movie"], config["single"]["cases"]
+    movie.setdefault("case", strongest(single))
+    check(movie["case"] in single, "movie.case", movie["case"], f"one of single.cases = {sorted(single)}")
     series = config["series"]
     cases = f"one of series.cases = {sorted(series['cases'])}"
     check(series["intermittent"] in series["cases"], "series.intermittent", series["intermittent"], cases)
@@ -243,6 +246,11 @@ def _cross_field(config: dict) -> list[str]:
     if "tradeoff" in config:
         problems += _tradeoff_problems(config, settings=not problems)
     return problems
+
+
+def strongest(cases: dict) -> str:
+    """The case of largest P_DEM (the first by name among equals): the default of movie.case."""
+    return min(cases, key=lambda name: (-cases[name], name))
 
 
 def _gathered(problems: list[str], fn, *args):

@@ -159,6 +159,17 @@ properties:
         propertyNames: {pattern: "^[A-Za-z0-9_-]+$"}
         additionalProperties: {type: number, minimum: 0, description: "pulse amplitude P_DEM = sqrt(F / m g), >= 0"}
         description: "case name -> P_DEM; names become file names"
+  movie:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: "Movie 3 (the paper's supplementary movies): one pulse seen in a cut through the middle of the cell; off the default target, run with the target `movie`"
+    properties:
+      case: {type: string, description: "the entry of single.cases whose amplitude the movie shows; default the entry of largest P_DEM (the unjamming one)"}
+      stride: {type: integer, minimum: 1, default: 2, description: "every stride-th V_f frame (pulses.frame) is a movie frame, >= 1 (switch-off and the last frame always are)"}
+      half_width: {type: number, exclusiveMinimum: 0, default: 0.5, description: "the cut: grains with |x| < half_width around the focal plane x = 0 [d], > 0"}
+      colour: {enum: [displacement, speed], default: displacement, description: "what colours the grains: distance from their position at rest before switch-on [d], or translational speed [sqrt(g d)]"}
+      fps: {type: integer, minimum: 1, maximum: 120, default: 25, description: "movie frames per second, in [1, 120]"}
   series:
     type: object
     additionalProperties: false

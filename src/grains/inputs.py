@@ -29,6 +29,8 @@ KINDS = {
     "maps": (("Pi", "sigma", "unjammed"), "the pressure maps of a series (results/stress/maps/...)"),
     "scan chain": (("P_DEM", "unjammed"), "a chain of the threshold scan (results/scan/<pass>/P<amplitude>/...)"),
     "state or rest": (None, "a saved state (a packing, *_last.nc) or the rest states of a series (*_rest.nc)"),
+    "movie slab": (("y", "z", "radius", "force_on", "displacement", "speed"),
+                   "the slab of Movie 3 (results/movies/data/slab_seed<k>.nc)"),
     "tradeoff series": (("C", "dPi_sd", "setting"), "a series of the speed/accuracy study "
                                                     "(results/tradeoff/series/...)"),
 }

@@ -74,6 +74,14 @@ def _series_case(config, o):
     return {"P_DEM": _entry(config["series"]["cases"], "series.cases", "--case", o["case"]), "n_pulses": config["series"]["n_pulses"]}
 
 
+def _movie_case(config):
+    """What the pulse of Movie 3 depends on: its case (movie.case, a single.cases entry), its amplitude,
+    the stride and the slab; not how it is drawn (movie.colour, movie.fps)."""
+    movie = config["movie"]
+    P_DEM = _entry(config["single"]["cases"], "single.cases", "movie.case =", movie["case"])
+    return {"case": movie["case"], "P_DEM": P_DEM, "stride": movie["stride"], "half_width": movie["half_width"]}
+
+
 def _scan(config):
     if "scan" not in config:
         raise ConfigError("the config has no scan section; expected one for the threshold scan (config/README.md)")
@@ -113,6 +121,9 @@ STAGES = {s.name: s for s in (
     Stage("single-pulse", "one time-resolved pulse (Fig. 3)", ("packing",), ("pulse",), "grains.stages:_single",
           lambda c, o: {"dem": c["dem"], "pulses": c["pulses"], "P_DEM": _entry(c["single"]["cases"], "single.cases", "--case", o["case"])},
           ("case", "seed"), dem=True),
+    Stage("movie-pulse", "one pulse, the slab around the focal plane frame by frame (Movie 3)", ("packing",),
+          ("slab",), "grains.stages:_movie_pulse", lambda c, o: {"dem": c["dem"], "pulses": c["pulses"],
+                                                                 "movie": _movie_case(c)}, ("seed",), dem=True),
     Stage("pulse-series", "N pulses at constant amplitude (Fig. 4)", ("packing",), ("summary", "rest", "last"),
           "grains.stages:_series", lambda c, o: {"dem": c["dem"], "pulses": c["pulses"], "case": _series_case(c, o)},
           ("case", "seed"), dem=True, resumable=True),
@@ -333,6 +344,13 @@ def _single(inp, p, o):
     from grains.pulses.single import single_pulse_stage
 
     return single_pulse_stage(inputs.read(inp["packing"], "state", p["dem"]), p["dem"], p["pulses"], p["P_DEM"], threads=o.get("threads", 1))
+
+
+def _movie_pulse(inp, p, o):
+    from grains.pulses.movie import movie_pulse_stage
+
+    return movie_pulse_stage(inputs.read(inp["packing"], "state", p["dem"]), p["dem"], p["pulses"], p["movie"],
+                             threads=o.get("threads", 1))
 
 
 def _series(inp, p, o):
