@@ -124,6 +124,8 @@ STAGES = {s.name: s for s in (
     Stage("movie-pulse", "one pulse, the slab around the focal plane frame by frame (Movie 3)", ("packing",),
           ("slab",), "grains.stages:_movie_pulse", lambda c, o: {"dem": c["dem"], "pulses": c["pulses"],
                                                                  "movie": _movie_case(c)}, ("seed",), dem=True),
+    Stage("movie", "Movie 3 as MP4 (H.264) and its frame at switch-off as PNG", ("slab",), ("movie", "frame"),
+          "grains.stages:_movie", lambda c, o: {"movie": {k: c["movie"][k] for k in ("colour", "fps")}}),
     Stage("pulse-series", "N pulses at constant amplitude (Fig. 4)", ("packing",), ("summary", "rest", "last"),
           "grains.stages:_series", lambda c, o: {"dem": c["dem"], "pulses": c["pulses"], "case": _series_case(c, o)},
           ("case", "seed"), dem=True, resumable=True),
@@ -351,6 +353,13 @@ def _movie_pulse(inp, p, o):
 
     return movie_pulse_stage(inputs.read(inp["packing"], "state", p["dem"]), p["dem"], p["pulses"], p["movie"],
                              threads=o.get("threads", 1))
+
+
+def _movie(inp, p, o):
+    from grains.figures import movie3
+
+    movie3.render(inputs.read(inp["slab"], "movie slab"), o["outputs"][0], o["outputs"][1], p["movie"]["colour"],
+                  p["movie"]["fps"])
 
 
 def _series(inp, p, o):
