@@ -97,3 +97,22 @@ def series_analysis_job(config: dict) -> dict:
 def light_job() -> dict:
     """resources of the other analysis and figure jobs, which depend little on the scene."""
     return {"runtime": START_MIN + math.ceil(SAFETY_TIME * LIGHT_SECONDS / 60.0), "mem_mb": mem_mb(0, 0)}
+
+
+# Measured: drawing and encoding one frame of Movie 3 (grains.figures.movie3), shared 2-core machine: 0.09 s
+# with 40 grains in the slab (tiny scene), 0.10 s with 170 (default), 0.17 s with 1,000 (paper: ~750) [s].
+SECONDS_PER_MOVIE_FRAME = 0.2
+
+
+def movie_frames(config: dict) -> int:
+    """Most frames of Movie 3: frame 0, one in movie.stride of the pulse's frames (T_on, then at most
+    pulses.rest.max_time off), switch-off and the last."""
+    pulses = config["pulses"]
+    frames = (pulses["T_on"] + pulses["rest"]["max_time"]) / pulses["frame"]
+    return 3 + math.ceil(frames / config["movie"]["stride"])
+
+
+def movie_job(config: dict) -> dict:
+    """resources of make_movie: its frames drawn one by one."""
+    seconds = SECONDS_PER_MOVIE_FRAME * movie_frames(config)
+    return {"runtime": START_MIN + math.ceil(SAFETY_TIME * max(seconds, LIGHT_SECONDS) / 60.0), "mem_mb": mem_mb(0, 0)}

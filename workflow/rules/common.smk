@@ -37,6 +37,11 @@ def dem_job(stage):
     return grains_resources.dem_job(config, stage)
 
 
+def movie_job(key):
+    """A request of make_movie (grains.resources.movie_job)."""
+    return grains_resources.movie_job(config)[key]
+
+
 def series_analysis_job():
     return grains_resources.series_analysis_job(config)
 
