@@ -7,7 +7,7 @@ switch-on and whether the force is on stand in the top-left corner, the focal sp
 sigma_z, centred on the bottom wall) is dashed. Encoded as H.264 (yuv420p) MP4 by the ffmpeg that
 imageio-ffmpeg bundles; the still is the frame at switch-off (the last one with the force on), where
 the grains above the focus have moved farthest under the force. Both are written to a temporary name
-and renamed.
+and renamed; the same slab gives the same bytes (the encoder's flags are bit-exact, no dates).
 """
 
 from __future__ import annotations
