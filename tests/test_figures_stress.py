@@ -1,15 +1,15 @@
 """The builders of Figs. 6 and 7, one test each, on small synthetic datasets in the layout the workflow
 feeds them (force_chains.chains_dataset and maps.mean_map for Fig. 6; the stacked statistics of
-series.map_statistics_stage, one regime at a time, for Fig. 7): the panels, their labels and titles,
-and the data on the axes."""
+series.map_statistics_stage, one regime at a time, for Fig. 7; resolution.resolution_stage for
+fig_resolution): the panels, their labels and titles, and the data on the axes."""
 
 import numpy as np
 from matplotlib.collections import LineCollection, PatchCollection, QuadMesh
 
-from grains.analysis import force_chains, maps, series
+from grains.analysis import force_chains, maps, resolution, series
 from grains.dem.state import GrainState
-from grains.figures import fig6_chains, fig7_stats
-from tests.helpers import check_written
+from grains.figures import fig6_chains, fig7_stats, fig_resolution
+from tests.helpers import SYNTH_DEM, check_written, files_like
 
 
 def _letters(ax):
@@ -106,3 +106,41 @@ def test_fig7_draws_the_pdfs_the_correlations_and_the_increment_pdfs(tmp_path, r
         assert ax.get_legend().get_window_extent().y0 > top
     assert all(letter in _letters(ax) for ax, letter in zip(fig.axes, ("(a)", "(b)", "(c)")))
     check_written(tmp_path, fig, "fig7")
+
+
+def test_fig_resolution_draws_C_and_the_increments_against_the_width_with_the_paper_marks(tmp_path):
+    """(a) <C>, (b) sd(dPi) by outcome: one line per outcome and field definition over the widths, the
+    grain definition as one point at w = 0; the paper's values as horizontal marks labelled with their
+    numbers (bands of +- sd(C) in (a)); (b) log-y; typeset labels, letters, one figure legend; files written."""
+    rest, summary = files_like(n_pulse=10)
+    ds = resolution.resolution_stage(rest, summary, SYNTH_DEM, {"widths": [0.5, 1.0, 2.0]})
+    fig = fig_resolution.build(ds)
+    ax_a, ax_b = fig.axes
+    for ax, name in ((ax_a, "C_mean"), (ax_b, "dPi_sd")):
+        drawn = {line.get_label(): line for line in ax.get_lines()}
+        for outcome in ("unjammed", "jammed"):
+            for definition in ("field", "x_averaged"):
+                line = drawn[f"{definition}, {outcome}"]
+                np.testing.assert_array_equal(line.get_xdata(), ds.width.values)
+                np.testing.assert_array_equal(line.get_ydata(), ds[name].sel(definition=definition, outcome=outcome))
+            point = drawn[f"grain, {outcome}"]
+            assert list(point.get_xdata()) == [0.0]
+            assert point.get_ydata()[0] == ds[name].sel(definition="grain", outcome=outcome).values[0]  # finite
+        marks = sorted(line.get_ydata()[0] for line in ax.get_lines() if line.get_label() == "_paper")
+        paper = fig_resolution.PAPER[name]
+        expected = sorted(v[0] if isinstance(v, tuple) else v for v in paper.values())
+        assert marks == expected
+        texts = [t.get_text() for t in ax.texts]
+        for outcome, value in paper.items():
+            mean = value[0] if isinstance(value, tuple) else value
+            assert any(t.startswith(f"paper, {outcome}: {mean:g}") for t in texts)
+    assert len(ax_a.patches) == 2 and ax_b.get_yscale() == "log"
+    assert ax_a.get_ylabel() == "$\\langle\\mathcal{C}\\rangle$"
+    assert ax_b.get_ylabel() == "sd($\\delta\\Pi$) [$m\\,g/d^2$]"
+    assert ax_a.get_xlabel() == ax_b.get_xlabel() == "coarse-graining width $w$ [$d$]"
+    assert ax_a.get_title(loc="right") == "$P_{DEM}$ = 10"
+    (legend,) = fig.legends
+    assert [t.get_text() for t in legend.get_texts()] == ["per grain", "3-D field", "$x$-averaged",
+                                                         "unjammed pulse", "jammed pulse"]
+    assert all(letter in _letters(ax) for ax, letter in zip(fig.axes, ("(a)", "(b)")))
+    check_written(tmp_path, fig, "fig_resolution")

@@ -52,6 +52,19 @@ def test_paper_requests_are_the_readme_numbers():
     assert resources.light_job() == {"runtime": 3, "mem_mb": 1000}
 
 
+def test_resolution_request_adds_one_field_per_width_and_region():
+    """paper.yaml: widths 0.25, 0.5, 1, 2 d in the 10 x 20 x 50 d box: cells 640,000 (0.25 d, field and
+    region) and 80,000 (0.5 d, three fields and a region), so 1.6e6 cells x 7,500 grains x 201
+    states x 3.5e-10 s = 844 s, x 1.5 -> 22 min on top of series_analysis_job; memory 3 x the 192 MB
+    (7,500 x 40 x 80 floats) operand, x 2."""
+    cfg = load("paper.yaml")
+    cells = 2 * 640_000 + 4 * 80_000
+    extra_min = -(-1.5 * 3.5e-10 * 7500 * 201 * cells // 60)
+    extra_mb = -(-2 * 3 * 8 * 7500 * 40 * 80 // 1e6)
+    assert resources.resolution_job(cfg) == {"runtime": 10 + extra_min, "mem_mb": 2508 + extra_mb} \
+        == {"runtime": 32, "mem_mb": 3660}
+
+
 def test_unknown_stage_is_named():
     with pytest.raises(ValueError, match="stage = 'burst'"):
         resources.pulses_per_job(load("config.yaml"), "burst")

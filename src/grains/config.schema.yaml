@@ -312,6 +312,19 @@ properties:
           tail_quantile: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.9, description: "quantile of |dPi - mean| above which tails are fitted [1], in (0, 1)"}
           phi_min: {type: number, minimum: 0, maximum: 1, default: 0.3, description: "cells kept: packing fraction >= phi_min in every rest state [1], in [0, 1]"}
           focal_k: {type: number, exclusiveMinimum: 0, default: 2.0, description: "focal region: ellipsoid of k widths (1, 1, 2.5) d of the focused force [1], > 0"}
+      resolution:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: "C(n_p) and dPi per grain, of the 3-D field and of the x-averaged maps at each width, on cells of min(w, maps.spacing) inside the packing (statistics.phi_min at maps.width)"
+        properties:
+          widths:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items: {type: number, exclusiveMinimum: 0}
+            default: [0.25, 0.5, 1.0, 2.0]
+            description: "coarse-graining widths w [d], each > 0; the 3-D field at w < maps.spacing has (spacing / w)^3 times the cells (0.25 d: 640,000 cells in a 10 x 20 x 50 d box, ~1 s a rest state for 7,500 grains)"
       chains:
         type: object
         additionalProperties: false

@@ -94,6 +94,26 @@ def series_analysis_job(config: dict) -> dict:
             "mem_mb": mem_mb(config["dem"]["grains"]["n"], states_per_job(config, "series"))}
 
 
+# Measured: coarse_grain.field took 0.98 s for 7,500 grains on 640,000 cells (0.25 d in a 10 x 20 x 50 d box)
+# and 0.21 s on 80,000 cells (0.5 d), shared 2-core machine: at most 3.5e-10 s per grain and cell.
+SECONDS_PER_GRAIN_CELL = 3.5e-10
+
+
+def resolution_job(config: dict) -> dict:
+    """resources of make_resolution: those of series_analysis_job, plus one 3-D field per rest state for
+    each width of stress.resolution.widths and one for the region of each grid (cells of min(w,
+    stress.maps.spacing)); memory for the n nx ny operand of coarse_grain.field on the finest grid."""
+    base = series_analysis_job(config)
+    n, box, stress = config["dem"]["grains"]["n"], config["dem"]["box"], config["stress"]
+    h = [min(w, stress["maps"]["spacing"]) for w in stress["resolution"]["widths"]]
+    volume = box["L_x"] * box["L_y"] * box["L_z"]
+    cells = sum(volume / s**3 for s in h + sorted(set(h)))
+    seconds = SECONDS_PER_GRAIN_CELL * n * states_per_job(config, "series") * cells
+    operand_mb = 8.0 * n * box["L_x"] * box["L_y"] / min(h) ** 2 / 1.0e6
+    return {"runtime": base["runtime"] + math.ceil(SAFETY_TIME * seconds / 60.0),
+            "mem_mb": base["mem_mb"] + math.ceil(SAFETY_MEM * 3.0 * operand_mb)}
+
+
 def light_job() -> dict:
     """resources of the other analysis and figure jobs, which depend little on the scene."""
     return {"runtime": START_MIN + math.ceil(SAFETY_TIME * LIGHT_SECONDS / 60.0), "mem_mb": mem_mb(0, 0)}

@@ -141,6 +141,9 @@ STAGES = {s.name: s for s in (
     Stage("structure-auc", "how well rest-state observables predict the next pulse's outcome (Sec. IV.A)",
           ("rest", "summary"), ("structure",), "grains.stages:_structure",
           lambda c, o: {"statistics": c["stress"]["statistics"]}),
+    Stage("resolution", "C(n_p) and dPi per grain, of the 3-D field and of the x-averaged maps against the "
+          "coarse-graining width (Sec. IV.A)", ("rest", "summary"), ("resolution",), "grains.stages:_resolution",
+          lambda c, o: {"dem": c["dem"], "resolution": _resolution_settings(c)}),
     Stage("force-chains", "force chains of the last rest state across x = 0 (Fig. 6(a))", ("last",), ("chains",),
           "grains.stages:_force_chains", lambda c, o: {"dem": c["dem"], "chains": c["stress"]["chains"]}),
     Stage("mean-map", "mean pressure map and principal-direction field (Fig. 6(b))", ("maps",), ("mean",),
@@ -171,6 +174,13 @@ STAGES = {s.name: s for s in (
           ("table", "statistics"), "grains.stages:_tradeoff_collect",
           lambda c, o: {"config": {k: c[k] for k in ("dem", "packing", "pulses", "series", "tradeoff")}}),
 )}
+
+
+def _resolution_settings(config):
+    """The widths of stress.resolution, on the cells and region of the maps and their statistics."""
+    stress = config["stress"]
+    return {"widths": stress["resolution"]["widths"], "spacing": stress["maps"]["spacing"],
+            "reference_width": stress["maps"]["width"], "phi_min": stress["statistics"]["phi_min"]}
 
 
 def _packing_seed(config, o):
@@ -212,6 +222,8 @@ FIGURES = {f.name: f for f in (
            "grains.figures.fig6_chains:build", ("chains", "mean")),
     Figure("fig7_stats", "Fig. 7: PDFs of Pi, correlations C(n_p), PDFs of the increments by regime",
            "grains.figures.fig7_stats:from_statistics", ("statistics",)),
+    Figure("fig_resolution", "<C> and sd(dPi) by outcome against the coarse-graining width, per definition of Pi",
+           "grains.figures.fig_resolution:build", ("resolution",)),
     Figure("fig8_model", "Fig. 8: the two-state model, one sequence and the cycle",
            "grains.figures.fig8_model:build", ("sequence", "cycle"), "model"),
     Figure("fig_acoustic_forces", "Sec. II.C: radiation force, streaming inertia and drag against P",
@@ -403,6 +415,13 @@ def _structure(inp, p, o):
 
     return series.structure_stage(inputs.read(inp["rest"], "rest"), inputs.read(inp["summary"], "summary"),
                                   p["statistics"])
+
+
+def _resolution(inp, p, o):
+    from grains.analysis import resolution
+
+    return resolution.resolution_stage(inputs.read(inp["rest"], "rest", p["dem"]),
+                                       inputs.read(inp["summary"], "summary", p["dem"]), p["dem"], p["resolution"])
 
 
 def _force_chains(inp, p, o):

@@ -16,7 +16,8 @@ import xarray as xr
 from tests.workflow.tiny import NOTHING, ROOT, SNAKEMAKE, copy_repo, planned, snakemake
 
 FIGURES = ["fig1b_profiles", "fig2_packing", "fig3_unjamming", "fig4_intermittency", "fig5_hysteresis",
-           "fig6_chains", "fig7_stats", "fig8_model", "fig_acoustic_forces", "fig_model_study", "fig_model_fit"]
+           "fig6_chains", "fig7_stats", "fig8_model", "fig_acoustic_forces", "fig_model_study", "fig_model_fit",
+           "fig_resolution"]
 
 pytestmark = pytest.mark.slow
 
@@ -86,7 +87,8 @@ def test_another_packing_seed_runs_only_its_packing_its_sweep_and_what_pools_the
                           "plot_fig3_unjamming": 1, "plot_fig4_intermittency": 1, "plot_fig5_hysteresis": 1,
                           "make_stress_maps": 2, "make_map_statistics": 1, "make_mean_map": 1,
                           "make_force_chains": 1, "make_structure_auc": 1, "plot_fig6_chains": 1,
-                          "plot_fig7_stats": 1, "fit_model_to_dem": 1, "plot_fig_model_fit": 1, "all": 1}),
+                          "plot_fig7_stats": 1, "make_resolution": 1, "plot_fig_resolution": 1,
+                          "fit_model_to_dem": 1, "plot_fig_model_fit": 1, "all": 1}),
 ])
 def test_a_changed_module_reruns_the_rules_that_execute_it(tiny, module, expected):
     path = tiny / "src" / "grains" / module

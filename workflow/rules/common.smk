@@ -41,6 +41,10 @@ def series_analysis_job():
     return grains_resources.series_analysis_job(config)
 
 
+def resolution_job():
+    return grains_resources.resolution_job(config)
+
+
 LIGHT_JOB = grains_resources.light_job()
 
 
@@ -108,6 +112,10 @@ def series_file(regime, kind):
 
 def regime_maps(regime):
     return f"results/stress/maps/{regime_case(regime)}/seed{seed()}.nc"
+
+
+def regime_resolution(regime):
+    return f"results/stress/resolution/{regime_case(regime)}/seed{seed()}.nc"
 
 
 # ------------------------------------------------------------------ threshold scan (scan.smk)

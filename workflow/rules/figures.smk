@@ -21,6 +21,7 @@ FIGURE_INPUTS = {
         "mean": "results/stress/mean_map.nc",
     },
     "fig7_stats": {"statistics": "results/statistics/map_statistics.nc"},
+    "fig_resolution": {"resolution": regime_resolution("intermittent")},
     "fig8_model": {
         "sequence": "results/model/sequence.nc",
         "cycle": "results/model/cycle.nc",

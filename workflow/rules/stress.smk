@@ -1,6 +1,8 @@
 # Stage 3: the rest states of the pulse series -> pressure maps, their statistics, force chains and
-# structural AUCs (Sec. IV.A, Figs. 6 and 7). The series cases of the jammed, intermittent and
-# fluidized regimes are named in config["stress"]["regimes"]; Fig. 6 shows the fluidized one.
+# structural AUCs (Sec. IV.A, Figs. 6 and 7), and C(n_p), dPi against the definition of Pi and the
+# coarse-graining width (fig_resolution, the intermittent series). The series cases of the jammed,
+# intermittent and fluidized regimes are named in config["stress"]["regimes"]; Fig. 6 shows the
+# fluidized one.
 
 
 rule make_stress_maps:
@@ -22,6 +24,29 @@ rule make_stress_maps:
         stage="stress-maps",
         settings=stage_settings("stress-maps"),
         code=stage_code("stress-maps"),
+    script:
+        "../scripts/stage.py"
+
+
+rule make_resolution:
+    """C(n_p) and dPi of one series per grain, of the 3-D field and of the x-averaged maps against the width."""
+    input:
+        rest="results/pulses/series/{case}/seed{seed}_rest.nc",
+        summary="results/pulses/series/{case}/seed{seed}_summary.nc",
+    output:
+        "results/stress/resolution/{case}/seed{seed}.nc",
+    log:
+        "results/logs/make_resolution/{case}_seed{seed}.log",
+    benchmark:
+        "results/benchmarks/make_resolution/{case}_seed{seed}.tsv"
+    threads: 1
+    resources:
+        mem_mb=resolution_job()["mem_mb"],
+        runtime=resolution_job()["runtime"],
+    params:
+        stage="resolution",
+        settings=stage_settings("resolution"),
+        code=stage_code("resolution"),
     script:
         "../scripts/stage.py"
 

@@ -35,6 +35,7 @@ stress:
   regimes: {jammed: low, intermittent: high, fluidized: high}
   maps: {spacing: 0.5, width: 1.0}
   statistics: {bins: 20}
+  resolution: {widths: [0.25, 1.0]}   # both grids (0.25 d and the maps' 0.5 d), 37,000 cells at most
 fit: {n_bins: 200, profile: false, n_pulses: 200, n_realizations: 4, n_P: 11, cycle_realizations: 10}
 tradeoff:
   knobs:
