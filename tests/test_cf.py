@@ -26,12 +26,13 @@ from compliance_checker.cf.cf_1_11 import CF1_11Check
 from compliance_checker.runner import CheckSuite
 
 from grains import acoustics, io
-from grains.analysis import maps, series
+from grains.analysis import maps, resolution, series
 from grains.analysis.coarse_grain import Grid
 from grains.analysis.force_field import force_field_stage
 from grains.dem.params import DEMParams
 from grains.dem.state import GrainState
 from grains.model import two_state
+from tests.helpers import SYNTH_DEM, files_like
 
 SUITE = "cf:1.11"
 LEVEL = {BaseCheck.HIGH: "error", BaseCheck.MEDIUM: "warning", BaseCheck.LOW: "suggestion"}
@@ -198,7 +199,8 @@ def _synthetic_maps(seed: int, p_unjam: float, P_DEM: float, n_pulse=8, n_grain=
 
 def test_datasets_made_in_memory_pass_the_cf_checker(tmp_path, offline):
     """A saved state, the dB force map, the model's phi, the stacked map statistics (bounds, flags,
-    string coordinates) and the acoustics, written where the workflow writes them."""
+    string coordinates), the statistics against the width and the acoustics, written where the
+    workflow writes them."""
     results = tmp_path / "results"
     rng = np.random.default_rng(0)
     phi = two_state.fluidized_fraction(np.linspace(0.3, 0.9, 5), 20, two_state.TwoStateParams(), rng, 3)
@@ -211,6 +213,8 @@ def test_datasets_made_in_memory_pass_the_cf_checker(tmp_path, offline):
         "figures/data/force_field.nc": (force_field_stage(DEMParams().to_dict(), cell=0.5), None),
         "model/phi.nc": (phi, io.provenance({}, title="phi")),
         "statistics/map_statistics.nc": (stacked, None),
+        "stress/resolution/high/seed1.nc": (resolution.resolution_stage(*files_like(n_pulse=5), SYNTH_DEM,
+                                                                         {"widths": [0.5, 1.0]}), None),
         "acoustics/profiles.nc": (profiles, None),
         "acoustics/forces.nc": (forces, None),
     }

@@ -222,8 +222,6 @@ FIGURES = {f.name: f for f in (
            "grains.figures.fig6_chains:build", ("chains", "mean")),
     Figure("fig7_stats", "Fig. 7: PDFs of Pi, correlations C(n_p), PDFs of the increments by regime",
            "grains.figures.fig7_stats:from_statistics", ("statistics",)),
-    Figure("fig_resolution", "<C> and sd(dPi) by outcome against the coarse-graining width, per definition of Pi",
-           "grains.figures.fig_resolution:build", ("resolution",)),
     Figure("fig8_model", "Fig. 8: the two-state model, one sequence and the cycle",
            "grains.figures.fig8_model:build", ("sequence", "cycle"), "model"),
     Figure("fig_acoustic_forces", "Sec. II.C: radiation force, streaming inertia and drag against P",
@@ -234,6 +232,8 @@ FIGURES = {f.name: f for f in (
            "grains.figures.fig_model_fit:build", ("fit",), "model"),
     Figure("fig_scan", "the threshold scan: phi(P_DEM) of short chains, P_1/2 with its interval",
            "grains.figures.fig_scan:build", ("scan",)),
+    Figure("fig_resolution", "<C> and sd(dPi) by outcome against the coarse-graining width, per definition of Pi",
+           "grains.figures.fig_resolution:build", ("resolution",)),
     Figure("fig_tradeoff", "speed against accuracy: cost and error of each knob",
            "grains.figures.fig_tradeoff:build", ("table", "statistics"), "Trade-off"),
 )}

@@ -46,6 +46,8 @@ def _draw(ax, ds, variable, error=None):
                 ax.errorbar(ds.width, ds[variable].sel(definition=definition, outcome=outcome),
                             yerr=ds[error].sel(definition=definition, outcome=outcome), color=colour,
                             linestyle="none", capsize=1.5, linewidth=0.6)
+            ax.errorbar([0.0], [y], yerr=[ds[error].sel(definition="grain", outcome=outcome).values[0]],
+                        color=colour, linestyle="none", capsize=1.5, linewidth=0.6)
     ax.set_xlim(-0.1 * float(ds.width.max()), 1.05 * float(ds.width.max()))
     return ax
 
@@ -55,7 +57,7 @@ def _width_label(ds):
 
 
 def draw_correlation(ax, ds):
-    """<C> by outcome against w, +- sd(C) over the pairs; the paper's <C> +- sd as bands."""
+    """<C> by outcome against w, +- sd(C) over the pairs (error bars); the paper's <C> +- sd as bands."""
     _draw(ax, ds, "C_mean", error="C_sd")
     for outcome, (mean, sd) in PAPER["C_mean"].items():
         _paper_mark(ax, mean, outcome, f"paper, {outcome}: {mean:g} $\\pm$ {sd:g}", outcome == "jammed", spread=sd)
