@@ -162,6 +162,9 @@ STAGES = {s.name: s for s in (
     Stage("structure-auc", "how well rest-state observables predict the next pulse's outcome (Sec. IV.A)",
           ("rest", "summary"), ("structure",), "grains.stages:_structure",
           lambda c, o: {"statistics": c["stress"]["statistics"]}),
+    Stage("resolution", "C(n_p) and dPi per grain, of the 3-D field and of the x-averaged maps against the "
+          "coarse-graining width (Sec. IV.A)", ("rest", "summary"), ("resolution",), "grains.stages:_resolution",
+          lambda c, o: {"dem": c["dem"], "resolution": _resolution_settings(c)}),
     Stage("force-chains", "force chains of the last rest state across x = 0 (Fig. 6(a))", ("last",), ("chains",),
           "grains.stages:_force_chains", lambda c, o: {"dem": c["dem"], "chains": c["stress"]["chains"]}),
     Stage("mean-map", "mean pressure map and principal-direction field (Fig. 6(b))", ("maps",), ("mean",),
@@ -192,6 +195,13 @@ STAGES = {s.name: s for s in (
           ("table", "statistics"), "grains.stages:_tradeoff_collect",
           lambda c, o: {"config": {k: c[k] for k in ("dem", "packing", "pulses", "series", "tradeoff")}}, on_demand=True),
 )}
+
+
+def _resolution_settings(config):
+    """The widths of stress.resolution, on the cells and region of the maps and their statistics."""
+    stress = config["stress"]
+    return {"widths": stress["resolution"]["widths"], "spacing": stress["maps"]["spacing"],
+            "reference_width": stress["maps"]["width"], "phi_min": stress["statistics"]["phi_min"]}
 
 
 def _packing_seed(config, o):
@@ -243,6 +253,8 @@ FIGURES = {f.name: f for f in (
            "grains.figures.fig_model_fit:build", ("fit",), "model"),
     Figure("fig_scan", "the threshold scan: phi(P_DEM) of short chains, P_1/2 with its interval",
            "grains.figures.fig_scan:build", ("scan",)),
+    Figure("fig_resolution", "<C> and sd(dPi) by outcome against the coarse-graining width, per definition of Pi",
+           "grains.figures.fig_resolution:build", ("resolution",)),
     Figure("fig_tradeoff", "speed against accuracy: cost and error of each knob",
            "grains.figures.fig_tradeoff:build", ("table", "statistics"), "Trade-off"),
 )}
@@ -456,6 +468,13 @@ def _structure(inp, p, o):
 
     return series.structure_stage(inputs.read(inp["rest"], "rest"), inputs.read(inp["summary"], "summary"),
                                   p["statistics"])
+
+
+def _resolution(inp, p, o):
+    from grains.analysis import resolution
+
+    return resolution.resolution_stage(inputs.read(inp["rest"], "rest", p["dem"]),
+                                       inputs.read(inp["summary"], "summary", p["dem"]), p["dem"], p["resolution"])
 
 
 def _force_chains(inp, p, o):
