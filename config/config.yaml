@@ -34,21 +34,26 @@ pulses:
 scan:                    # 4 pulses per chain on the bracket, 8 on 4 amplitudes inside it, 2 packings
   bracket: {P_DEM: [10.0, 12.0, 14.0, 16.0], n_pulses: 4}
   refine: {n_points: 4, n_pulses: 8, resolution: 0.25}
+# The amplitudes, named after the scan (results/scan/threshold.nc, 2026-12-18): phi = 0/8 at 12, 6/16 at 12.75,
+# 8/16 at 13.5, 14/16 at 14.5, 16/16 at 15.25; P_1/2 = 13.29 (95 % profile interval 12.96-13.59), the
+# logistic's phi = 0.1 / 0.9 at 12.16 / 14.43. As the paper's 9 / 10 / 11 sit at 0.9 / 1 / 1.1 P_1/2 and
+# Fig. 3's 4.4 / 9.5 / 11 at 0.44 / 0.95 / 1.1: jammed 12, intermittent 13.25, unjamming 15; Fig. 3 at 6,
+# 12.75 and 15; the sweep from 0.7 to 1.2 P_1/2.
 single:
-  cases: {P60: 6.0, P130: 13.0, P160: 16.0}
+  cases: {P60: 6.0, P1275: 12.75, P150: 15.0}
 series:
   n_pulses: 16
-  cases: {P120: 12.0, P130: 13.0, P135: 13.5, P140: 14.0, P150: 15.0}
-  intermittent: P135
+  cases: {P120: 12.0, P1275: 12.75, P1325: 13.25, P140: 14.0, P150: 15.0}
+  intermittent: P1325
 sweep:                   # the paper's DEM: one cycle on the rainfall packing (Sec. III.C)
   n_per_step: 4
   seeds: [2]
   cycles: 1
-  P_DEM: [11.0, 12.0, 13.0, 13.5, 14.0, 15.0]
+  P_DEM: [9.0, 11.0, 12.0, 13.0, 14.0, 15.0, 16.0]
 model: {seed: 1, n_pulses: 1000, n_realizations: 20, cycle_realizations: 100}
 acoustics: {P_min: 1.0e+4, P_max: 1.0e+7, n_P: 61}
 stress:
-  regimes: {jammed: P120, intermittent: P135, fluidized: P150}
+  regimes: {jammed: P120, intermittent: P1325, fluidized: P150}
   maps: {spacing: 0.5, width: 1.0}
   statistics: {bins: 60, tail_quantile: 0.9, phi_min: 0.3, focal_k: 2.0}
   chains: {x0: 0.0, half_width: 0.5}
