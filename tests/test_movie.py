@@ -205,8 +205,14 @@ def test_the_stages_split_the_pulse_from_its_drawing():
 
 
 @pytest.mark.slow
-def test_the_target_movie_plans_its_jobs_and_the_default_target_none(tmp_path):
+def test_the_target_movie_plans_its_jobs_and_the_default_target_only_where_it_publishes(tmp_path):
+    """`movie` plans the pulse and the drawing; the default target makes them only where the config
+    publishes (the movie's frame is a committed picture): the tiny config does, without its publish
+    section it does not."""
     repo = copy_repo(tmp_path, TINY)
     jobs = planned(dry_run(repo, ["--cores", "1", "movie"]))
     assert jobs == {"make_packing": 1, "run_movie_pulse": 1, "make_movie": 1, "movie": 1}
+    assert {"run_movie_pulse", "make_movie"} <= set(planned(dry_run(repo, ["--cores", "1"])))
+    config = repo / "config" / "config.yaml"
+    config.write_text("\n".join(line for line in config.read_text().splitlines() if not line.startswith("publish:")))
     assert not {"run_movie_pulse", "make_movie", "movie"} & set(planned(dry_run(repo, ["--cores", "1"])))

@@ -262,9 +262,16 @@ FIGURES = {f.name: f for f in (
 
 def run_codes(config: dict) -> dict:
     """{"stage:<name>" / "figure:<name>": code hash} of every stage and figure the default target of
-    ``config`` runs (the scan's where it has a scan section; nothing on demand)."""
-    codes = {f"stage:{s.name}": s.code() for s in STAGES.values()
-             if not s.on_demand and (not s.name.startswith("scan-") or "scan" in config)}
+    ``config`` runs: the scan's where it has a scan section, Movie 3's where it publishes (one frame of
+    the movie is a committed picture), nothing else on demand."""
+    def in_run(s: Stage) -> bool:
+        if s.name.startswith("scan-"):
+            return "scan" in config
+        if s.name.startswith("movie"):
+            return "publish" in config
+        return not s.on_demand
+
+    codes = {f"stage:{s.name}": s.code() for s in STAGES.values() if in_run(s)}
     codes.update({f"figure:{f.name}": f.code() for f in FIGURES.values()
                   if f.name != "fig_tradeoff" and (f.name != "fig_scan" or "scan" in config)})
     return codes

@@ -62,9 +62,10 @@ def test_unchanged_rerun_does_nothing(tiny):
 
 def test_forcerun_of_the_model_lists_exactly_its_downstream_jobs(tiny):
     jobs = planned(snakemake(tiny, "-n", "-R", "make_model_curves"))
-    assert jobs == {"make_model_curves": 1, "plot_fig4_intermittency": 1, "plot_fig8_model": 1, "all": 1}
+    assert jobs == {"make_model_curves": 1, "plot_fig4_intermittency": 1, "plot_fig8_model": 1, "publish_results": 1,
+                    "all": 1}
     jobs = planned(snakemake(tiny, "-n", "-R", "make_phi"))
-    assert jobs == {"make_phi": 1, "plot_fig4_intermittency": 1, "all": 1}
+    assert jobs == {"make_phi": 1, "plot_fig4_intermittency": 1, "publish_results": 1, "all": 1}
 
 
 def _edited(path: Path, old: str, new: str):
@@ -82,7 +83,7 @@ def test_a_changed_parameter_reruns_its_stage_and_downstream_only(tiny):
     finally:
         config.write_text(original)
     assert jobs == {"run_amplitude_sweep": 1, "make_hysteresis": 1, "plot_fig5_hysteresis": 1, "fit_model_to_dem": 1,
-                    "plot_fig_model_fit": 1, "all": 1}
+                    "plot_fig_model_fit": 1, "publish_results": 1, "all": 1}
 
 
 def test_another_packing_seed_runs_only_its_packing_its_sweep_and_what_pools_the_sweeps(tiny):
@@ -95,18 +96,21 @@ def test_another_packing_seed_runs_only_its_packing_its_sweep_and_what_pools_the
     finally:
         config.write_text(original)
     assert jobs == {"make_packing": 1, "run_amplitude_sweep": 1, "make_hysteresis": 1, "plot_fig5_hysteresis": 1,
-                    "fit_model_to_dem": 1, "plot_fig_model_fit": 1, "all": 1}
+                    "fit_model_to_dem": 1, "plot_fig_model_fit": 1, "publish_results": 1, "all": 1}
 
 
 @pytest.mark.parametrize("module, expected", [
-    ("figures/fig5_hysteresis.py", {"plot_fig5_hysteresis": 1, "all": 1}),
+    ("figures/fig5_hysteresis.py", {"plot_fig5_hysteresis": 1, "publish_results": 1, "all": 1}),
     ("pulses/protocol.py", {"run_single_pulse": 2, "run_pulse_series": 2, "run_amplitude_sweep": 1, "make_phi": 1,
                           "make_hysteresis": 1,
                           "plot_fig3_unjamming": 1, "plot_fig4_intermittency": 1, "plot_fig5_hysteresis": 1,
                           "make_stress_maps": 2, "make_map_statistics": 1, "make_mean_map": 1,
                           "make_force_chains": 1, "make_structure_auc": 1, "plot_fig6_chains": 1,
                           "plot_fig7_stats": 1, "make_resolution": 1, "plot_fig_resolution": 1,
-                          "fit_model_to_dem": 1, "plot_fig_model_fit": 1, "all": 1}),
+                          "fit_model_to_dem": 1, "plot_fig_model_fit": 1,
+                          # the fine chains are planned once the rerun checkpoint has picked their amplitudes
+                          "run_scan_chain": 3, "scan_bracket": 1, "make_scan_threshold": 1, "plot_fig_scan": 1,
+                          "run_movie_pulse": 1, "make_movie": 1, "publish_results": 1, "all": 1}),
 ])
 def test_a_changed_module_reruns_the_rules_that_execute_it(tiny, module, expected):
     path = tiny / "src" / "grains" / module

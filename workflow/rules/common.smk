@@ -99,17 +99,19 @@ def all_targets():
 
 
 def published_sources():
-    """What publish_results copies: the main figures' PNGs, the datasets they are drawn from and the
-    pulse summaries, minus the packings (restart states, 1-2 MB each at 7,500 grains)."""
+    """What publish_results copies: the main figures' PNGs, the datasets they are drawn from, the pulse
+    summaries and the structural AUCs, minus the packings (restart states, 1-2 MB each at 7,500 grains),
+    and one frame of Movie 3 (so that publishing makes the movie too)."""
     data = {
         f
         for name in MAIN_FIGURES
         for files in FIGURE_INPUTS[name].values()
         for f in ([files] if isinstance(files, str) else files)
     }
-    data |= set(series_summaries()) | set(sweep_summaries())
+    data |= set(series_summaries()) | set(sweep_summaries()) | {"results/statistics/structure.nc"}
     data = {f for f in data if not f.startswith("results/packing/")}
-    return sorted(data) + [f"results/figures/{name}.png" for name in sorted(MAIN_FIGURES)]
+    figures = [f"results/figures/{name}.png" for name in sorted(MAIN_FIGURES)]
+    return sorted(data) + figures + ["results/figures/movie3_frame.png"]
 
 
 def published_copy(path):

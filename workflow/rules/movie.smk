@@ -1,4 +1,5 @@
-# Movie 3 of the paper (its supplementary movies), on demand: `snakemake --cores 1 movie`. One pulse at
+# Movie 3 of the paper (its supplementary movies): `snakemake --cores 1 movie`; part of the default run
+# where the config publishes (its frame at switch-off is a committed picture, publish.smk). One pulse at
 # the amplitude of single.cases[movie.case] from the packing of pulses.seed, the grains of the slab
 # |x| < movie.half_width frame by frame, rendered as MP4 with a still at switch-off (docs/workflow.md).
 
