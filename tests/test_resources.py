@@ -44,10 +44,11 @@ def test_memory_grows_with_grain_states():
 
 def test_paper_requests_are_the_readme_numbers():
     cfg = load("paper.yaml")
-    assert resources.dem_job(cfg, "series") == {"runtime": 333, "mem_mb": 2508}
-    assert resources.dem_job(cfg, "sweep")["runtime"] == 160
-    assert resources.dem_job(cfg, "packing")["runtime"] == 15
-    assert resources.dem_job(cfg, "single")["runtime"] == 4
+    assert resources.dem_job(cfg, "series") == {"runtime": 531, "mem_mb": 2508}
+    assert resources.dem_job(cfg, "sweep")["runtime"] == 254
+    assert resources.dem_job(cfg, "packing")["runtime"] == 22
+    assert resources.dem_job(cfg, "single")["runtime"] == 5
+    assert resources.dem_job(cfg, "refine")["runtime"] == 45
     assert resources.series_analysis_job(cfg) == {"runtime": 10, "mem_mb": 2508}
     assert resources.light_job() == {"runtime": 3, "mem_mb": 1000}
 

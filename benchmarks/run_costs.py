@@ -1,0 +1,71 @@
+"""What each rule of a finished run cost, from the run's own records: Snakemake's per-job benchmarks
+(``results/benchmarks/<rule>/*.tsv``: wall seconds, CPU seconds, peak RSS) and the ``cost`` attribute
+of the DEM outputs (grain-steps, CPU seconds: the grain-steps per CPU second the jobs logged). Prints
+one row per rule (jobs, wall and CPU seconds summed, the longest job, peak RSS, grain-steps/s), the
+totals, and the machine. Asserts nothing.
+
+    python benchmarks/run_costs.py [--results results]
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path[:0] = [str(ROOT / "src"), str(Path(__file__).resolve().parent)]    # this tree's grains first
+
+from dem_throughput import commit, machine
+
+from grains import io
+
+# the DEM outputs whose ``cost`` attribute records what their job integrated
+DEM_OUTPUTS = {"make_packing": "packing/*.nc", "run_single_pulse": "pulses/single/*/*.nc",
+               "run_pulse_series": "pulses/series/*/*_summary.nc", "run_amplitude_sweep": "pulses/sweep/*_summary.nc",
+               "run_scan_chain": "scan/*/P*/*.nc"}
+
+
+def benchmarks(results: Path) -> dict[str, list[dict]]:
+    out = {}
+    for tsv in sorted((results / "benchmarks").glob("*/*.tsv")):
+        with open(tsv) as fh:
+            rows = list(csv.DictReader(fh, delimiter="\t"))
+        out.setdefault(tsv.parent.name, []).extend(rows)
+    return out
+
+
+def grain_steps_per_s(results: Path, rule: str) -> str:
+    if rule not in DEM_OUTPUTS:
+        return ""
+    steps = cpu = 0.0
+    for path in results.glob(DEM_OUTPUTS[rule]):
+        cost = io.read(path).attrs.get("cost")
+        if cost:
+            c = json.loads(cost)
+            steps, cpu = steps + c["grain_steps"], cpu + c["cpu_s"]
+    return f"{steps / cpu:.3g}" if cpu else ""
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--results", type=Path, default=ROOT / "results")
+    args = ap.parse_args()
+    print(f"commit {commit()}, {machine()}\n")
+    print("| rule | jobs | wall s (sum) | longest job s | CPU s (sum) | peak RSS MB | grain-steps / CPU s |")
+    print("|---|---|---|---|---|---|---|")
+    wall = cpu = 0.0
+    for rule, rows in sorted(benchmarks(args.results).items(), key=lambda kv: -sum(float(r["s"]) for r in kv[1])):
+        s = [float(r["s"]) for r in rows]
+        c = [float(r["cpu_time"]) for r in rows]
+        rss = max(float(r["max_rss"]) for r in rows)
+        wall, cpu = wall + sum(s), cpu + sum(c)
+        print(f"| {rule} | {len(rows)} | {sum(s):.0f} | {max(s):.0f} | {sum(c):.0f} | {rss:.0f} | "
+              f"{grain_steps_per_s(args.results, rule)} |")
+    print(f"| all | | {wall:.0f} | | {cpu:.0f} | | |")
+
+
+if __name__ == "__main__":
+    main()
