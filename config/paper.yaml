@@ -1,8 +1,8 @@
 # The paper's scene with the paper's statistics (Sec. II.D, III, IV.A): the scene of config/config.yaml
 # (7,500 grains in the 10 x 20 x 50 box, T_on = 10 sqrt(d/g), dt = 2e-3, the amplitudes its threshold scan
 # located), with 200 pulses at constant amplitude (the 200 rest states of Figs. 6 and 7), the sweep of
-# Fig. 5 with N = 5 pulses per step, and a finer scan. Run with: snakemake --cores 16 --configfile
-# config/paper.yaml (about 4e7 grain-steps per pulse), or on SLURM as docs/cluster.md says. Complete on its
+# Fig. 5 with N = 5 pulses per step, and a finer scan (about 6.5e7 grain-steps per pulse). Run with:
+# snakemake --cores 16 --configfile config/paper.yaml (or on SLURM as docs/cluster.md says). Complete on its
 # own: nothing of config/config.yaml is merged in; keys left out take the schema's defaults. A small file
 # layered over it: config/README.md.
 dem:

@@ -170,7 +170,9 @@ def check_all(paths, results: Path) -> set[Accepted]:
 @pytest.mark.slow
 def test_every_netcdf_of_the_tiny_workflow_passes_the_cf_checker(tiny, offline):
     results = tiny / "results"
-    paths = sorted(results.rglob("*.nc"))
+    published = results / "published"        # byte copies of files checked where they were made, and their record
+    paths = sorted(p for p in results.rglob("*.nc") if published not in p.parents)
+    paths.append(published / "provenance.nc")
     assert len(paths) >= 20, [p.name for p in paths]
     met = check_all(paths, results)
     # an accepted message no file raises any more is stale: remove it from ACCEPTED

@@ -149,7 +149,7 @@ def results_path_is_written(path: str) -> bool:
     """A results/ path named by a page is one the workflow writes, or a folder of one. A path with a
     glob or a <placeholder> is checked by its folder up to the first such part."""
     patterns = output_patterns()
-    if path.rstrip("/") == RESULTS:
+    if path.rstrip("/") == RESULTS or repo_path_exists(path):   # a tracked folder of results/ (paper-scene)
         return True
     if re.search(r"[*?<>]|\.\.\.", path):
         folder = re.split(r"[*?<>]|\.\.\.", path, maxsplit=1)[0]

@@ -173,12 +173,12 @@ def _tiny_with(tmp_path, text: str) -> dict:
 
 
 def test_the_movie_section_defaults_to_the_strongest_single_case_and_is_checked(tmp_path):
-    """Left out, the movie shows the single.cases entry of largest P_DEM (tiny: strong, the paper: P110 =
-    11, the amplitude of the paper's Movie 3); a case that is no single.cases entry, a colour, a stride
+    """Left out, the movie shows the single.cases entry of largest P_DEM (tiny: strong, paper.yaml: P150 =
+    15, the analog of the paper's Movie 3 at 11); a case that is no single.cases entry, a colour, a stride
     or a width out of range is refused naming the key and what is allowed."""
     cfg = grains_config.load(TINY)
     assert cfg["movie"] == {"case": "strong", "stride": 2, "half_width": 0.5, "colour": "displacement", "fps": 25}
-    assert grains_config.load(ROOT / "config" / "paper.yaml")["movie"]["case"] == "P110"
+    assert grains_config.load(ROOT / "config" / "paper.yaml")["movie"]["case"] == "P150"
     assert _tiny_with(tmp_path, "movie: {case: weak}\n")["movie"]["case"] == "weak"
     with pytest.raises(ConfigError) as info:
         _tiny_with(tmp_path, "movie: {case: nope}\n")

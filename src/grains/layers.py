@@ -34,7 +34,7 @@ LAYERS = (
     ("pulses", ("pulses",)),
     ("tradeoff", ("tradeoff",)),
     ("figures", ("figures",)),
-    ("entry", ("config", "resources", "export", "inputs", "stages", "cli", "__main__")),
+    ("entry", ("config", "resources", "export", "inputs", "publish", "stages", "cli", "__main__")),
 )
 
 

@@ -146,7 +146,7 @@ def test_documented_command_plans_its_config_alone(repo, words):
     for rule, count in EXPECTED[path].items():
         assert jobs.get(rule) == count, f"snakemake {' '.join(words)} ({where}): {rule} {jobs.get(rule)} != {count}"
     assert names(text) == own_names(path), f"snakemake {' '.join(words)} ({where}) plans another config's jobs"
-    assert {f"plot_{name}" for name in FIGURES} <= set(jobs)
+    assert {f"plot_{name}" for name in FIGURES if name != "fig_scan" or "run_scan_chain" in jobs} <= set(jobs)
 
 
 def _override_example() -> tuple[str, list[str]]:
@@ -166,10 +166,10 @@ def test_override_example_replaces_and_merges_as_documented(tmp_path):
     (tmp_path / "my.yaml").write_text(override)
     paper = grains_config.load(ROOT / "config" / "paper.yaml")
     cfg = grains_config.load(ROOT / "config" / "paper.yaml", tmp_path / "my.yaml")
-    assert cfg["series"]["cases"] == {"P95": 9.5, "P100": 10.0, "P110": 11.0}
+    assert cfg["series"]["cases"] == {"P125": 12.5, "P1325": 13.25, "P150": 15.0}
     assert cfg["series"]["n_pulses"] == 20 and cfg["series"]["intermittent"] == paper["series"]["intermittent"]
-    assert cfg["stress"]["regimes"] == {**paper["stress"]["regimes"], "jammed": "P95"}
-    assert cfg["packing"]["seeds"] == [1, 2] and cfg["packing"]["rain"] == paper["packing"]["rain"]
+    assert cfg["stress"]["regimes"] == {**paper["stress"]["regimes"], "jammed": "P125"}
+    assert cfg["packing"]["seeds"] == [1, 2, 3] and cfg["packing"]["rain"] == paper["packing"]["rain"]
     assert cfg["sweep"] == paper["sweep"] and cfg["single"] == paper["single"] and cfg["dem"] == paper["dem"]
 
 
@@ -181,10 +181,10 @@ def test_override_example_dry_run(repo):
     (repo / "my.yaml").write_text(override)
     text = dry_run(repo, words)
     jobs = planned(text)
-    assert names(text) == {"series": {"P95", "P100", "P110"}, "single": {"P44", "P95", "P110"},
-                           "packing": {"1", "2"}, "sweep": {"1"}}
+    assert names(text) == {"series": {"P125", "P1325", "P150"}, "single": {"P60", "P1275", "P150"},
+                           "packing": {"1", "2", "3"}, "sweep": {"2"}}
     assert (jobs["run_pulse_series"], jobs["make_packing"], jobs["run_amplitude_sweep"], jobs["make_stress_maps"]) \
-        == (3, 2, 1, 3)
+        == (3, 3, 1, 3)
 
 
 @pytest.mark.slow
