@@ -67,10 +67,14 @@ def test_tiny_config_through_slurm_equals_the_local_run(slurm_conf, tiny, tmp_pa
     jobs = planned(snakemake(repo, *profile, "-n", env=env))
     snakemake(repo, *profile, env=env, timeout=1200)
     jobs.pop("all")  # the target rule has no action: Snakemake does it locally, nothing to submit
+    # the dry run cannot plan the scan's fine chains: the checkpoint scan_bracket picks them when it runs
+    jobs["run_scan_chain"] += len(list((repo / "results" / "scan" / "refine").rglob("*.nc")))
     assert sacct_rules(env) == Counter(jobs)
 
     made = sorted(p.relative_to(repo) for p in (repo / "results").rglob("*.nc"))
     assert made and made == sorted(p.relative_to(tiny) for p in (tiny / "results").rglob("*.nc"))
     for rel in made:
+        if rel.name == "provenance.nc":   # the sha256 of copies whose attrs hold the time they were written
+            continue
         with xr.open_dataset(repo / rel) as a, xr.open_dataset(tiny / rel) as b:
             xr.testing.assert_equal(a, b)  # values, dims, coords; attrs are not compared
