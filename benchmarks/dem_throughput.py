@@ -13,13 +13,14 @@ from __future__ import annotations
 
 import argparse
 import os
-import platform
 import statistics
 import subprocess
 from pathlib import Path
 
 import numba
 import numpy as np
+
+import host
 
 from grains import io
 from grains.dem.integrate import Simulation
@@ -31,18 +32,7 @@ from grains.dem.state import GrainState
 
 def machine() -> str:
     """The CPU model, cores, load average and versions, for every benchmark's header."""
-    cpu = platform.processor() or "unknown cpu"
-    try:
-        with open("/proc/cpuinfo") as fh:
-            cpu = next(line.split(":", 1)[1].strip() for line in fh if line.startswith("model name"))
-    except (OSError, StopIteration):
-        pass
-    try:
-        load = " ".join(f"{x:.2f}" for x in os.getloadavg())
-    except OSError:
-        load = "?"
-    return (f"{cpu}, {os.cpu_count()} cores, load {load}, Python {platform.python_version()}, "
-            f"numba {numba.__version__}, numpy {np.__version__}")
+    return host.machine({"numba": numba.__version__, "numpy": np.__version__})
 
 
 def commit() -> str:

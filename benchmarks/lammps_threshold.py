@@ -44,8 +44,6 @@ import ctypes
 import datetime
 import json
 import math
-import os
-import platform
 import sys
 import tempfile
 import time
@@ -54,6 +52,8 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 import yaml
+
+import host
 
 ROOT = Path(__file__).resolve().parents[1]
 SCHEMA = ROOT / "src" / "grains" / "config.schema.yaml"
@@ -125,14 +125,7 @@ def continuous_beta(e: float) -> float:
 # ------------------------------------------------------------------ LAMMPS set-up
 
 def machine() -> str:
-    cpu = platform.processor() or "unknown cpu"
-    try:
-        with open("/proc/cpuinfo") as fh:
-            cpu = next(line.split(":", 1)[1].strip() for line in fh if line.startswith("model name"))
-    except (OSError, StopIteration):
-        pass
-    load = " ".join(f"{x:.2f}" for x in os.getloadavg())
-    return f"{cpu}, {os.cpu_count()} cores, load {load}, Python {platform.python_version()}, numpy {np.__version__}"
+    return host.machine({"numpy": np.__version__})
 
 
 def granular_law(m: dict) -> str:
@@ -310,13 +303,20 @@ def rolling(lammps, m: dict, u: float = 1.0, d: float = 1.0) -> dict:
 
 # ------------------------------------------------------------------ packing at rest
 
-def run_rest(args, m):
+def started(args, m):
+    """LAMMPS set up on the packing of ``args.packing`` (the parameters it differs in printed), run 0:
+    (lmp, x, v, w, radius)."""
     lammps = _load_lammps()
     x, v, w, radius, params = read_packing(args.packing)
     for line in check_params(m, params):
         print("param differs:", line)
     lmp = start(lammps, m, x, v, w, radius)
     lmp.command("run 0")
+    return lmp, x, v, w, radius
+
+
+def run_rest(args, m):
+    lmp, x, v, w, radius = started(args, m)
     steps = int(round(args.time / m["dt"]))
     chunk = max(1, int(round(0.5 / m["dt"])))
     cpu0 = time.process_time()
@@ -383,12 +383,7 @@ def pulse(lmp, m: dict, P_DEM: float) -> dict:
 
 
 def run_pulses(args, m):
-    lammps = _load_lammps()
-    x, v, w, radius, params = read_packing(args.packing)
-    for line in check_params(m, params):
-        print("param differs:", line)
-    lmp = start(lammps, m, x, v, w, radius)
-    lmp.command("run 0")
+    lmp, x, v, w, radius = started(args, m)
     print(f"packing {args.packing} ({len(radius)} grains), P_DEM = {args.P_DEM:g} (F = {args.P_DEM ** 2:g} m g), "
           f"T_on = {m['T_on']:g}, dt = {m['dt']:g}, {args.pulses} pulses one after the other")
     print("| pulse | unjammed | moved > d | largest displacement [d] | time to rest | steps | CPU s |")
