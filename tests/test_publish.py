@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from grains import io, publish
+from grains import io, publish, stages
 from grains.errors import FileError
 from grains.io import plain
 
@@ -50,3 +50,21 @@ def test_every_difference_is_named(folder):
 def test_a_folder_without_a_record_is_refused_by_name(tmp_path):
     with pytest.raises(FileError, match="provenance.nc: no such file"):
         publish.stale(tmp_path, {}, {})
+
+
+def test_the_record_covers_what_the_default_run_makes_and_nothing_on_demand():
+    """run_codes: the scan's stages and fig_scan exactly where the config scans, Movie 3's where it
+    publishes, never the publisher itself, the export or the speed/accuracy study."""
+    def names(config):
+        return set(stages.run_codes(config))
+
+    bare, full = names({}), names({"scan": {}, "publish": {}})
+    assert full - bare == {"stage:scan-chain", "stage:scan-bracket", "stage:scan-threshold", "figure:fig_scan",
+                           "stage:movie-pulse", "stage:movie"}
+    assert names({"scan": {}}) - bare == {"stage:scan-chain", "stage:scan-bracket", "stage:scan-threshold",
+                                          "figure:fig_scan"}
+    on_demand = {"stage:publish", "stage:export", "stage:tradeoff-packing", "stage:tradeoff-series",
+                 "stage:tradeoff-collect", "figure:fig_tradeoff"}
+    assert not full & on_demand
+    assert {"stage:packing", "stage:pulse-series", "figure:fig7_stats"} <= bare
+    assert stages.main_figures({}) == [n.removeprefix("figure:") for n in stages.run_codes({}) if n.startswith("figure:")]

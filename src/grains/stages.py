@@ -50,7 +50,8 @@ class Stage:
     options: tuple[str, ...] = ()
     dem: bool = False          # a DEM job: runs on execution.dem_threads threads, records its packing seed
     resumable: bool = False    # keeps a checkpoint after every pulse and resumes from it
-    on_demand: bool = False    # not part of the default run's result: run_codes leaves it out
+    default_run: bool | str = True   # in the default run's result: always, never (on demand), or where the
+                                     # config has the section of this name (in_default_run)
 
     def code(self) -> str:
         """Hash of the source this stage runs: its adapter, :func:`run` (which writes its outputs) and the
@@ -127,10 +128,10 @@ STAGES = {s.name: s for s in (
     Stage("movie-pulse", "one pulse, the slab around the focal plane frame by frame (Movie 3)", ("packing",),
           ("slab",), "grains.stages:_movie_pulse", lambda c, o: {"dem": c["dem"], "pulses": c["pulses"],
                                                                  "movie": _movie_case(c)}, ("seed",), dem=True,
-          on_demand=True),
+          default_run="publish"),
     Stage("movie", "Movie 3 as MP4 (H.264) and its frame at switch-off as PNG", ("slab",), ("movie", "frame"),
           "grains.stages:_movie", lambda c, o: {"movie": {k: c["movie"][k] for k in ("colour", "fps")}},
-          on_demand=True),
+          default_run="publish"),
     Stage("pulse-series", "N pulses at constant amplitude (Fig. 4)", ("packing",), ("summary", "rest", "last"),
           "grains.stages:_series", lambda c, o: {"dem": c["dem"], "pulses": c["pulses"], "case": _series_case(c, o)},
           ("case", "seed"), dem=True, resumable=True),
@@ -140,15 +141,15 @@ STAGES = {s.name: s for s in (
           ("seed",), dem=True, resumable=True),
     Stage("scan-chain", "a short chain of pulses at one amplitude of the threshold scan", ("packing",), ("chain",),
           "grains.stages:_scan_chain", lambda c, o: {"dem": c["dem"], "pulses": c["pulses"], "case": _scan_case(c, o)},
-          ("scan_pass", "amplitude", "seed"), dem=True, resumable=True),
+          ("scan_pass", "amplitude", "seed"), dem=True, resumable=True, default_run="scan"),
     Stage("scan-bracket", "the threshold scan's coarse pass and the amplitudes of its fine pass", ("chains+",),
           ("bracket",), "grains.stages:_scan_bracket",
-          lambda c, o: {"refine": _scan(c)["refine"], "level": _scan(c)["level"]}),
+          lambda c, o: {"refine": _scan(c)["refine"], "level": _scan(c)["level"]}, default_run="scan"),
     Stage("scan-threshold", "phi(P_DEM) and P_1/2 of the threshold scan", ("chains+",), ("threshold",),
-          "grains.stages:_scan_threshold", lambda c, o: {"level": _scan(c)["level"]}),
+          "grains.stages:_scan_threshold", lambda c, o: {"level": _scan(c)["level"]}, default_run="scan"),
     Stage("publish", "the default run's figures and small datasets, copied with their provenance",
           ("files+",), ("provenance",), "grains.stages:_publish",
-          lambda c, o: {"config": c, "codes": run_codes(c), "folder": c["publish"]["folder"]}, on_demand=True),
+          lambda c, o: {"config": c, "codes": run_codes(c), "folder": c["publish"]["folder"]}, default_run=False),
     Stage("phi", "phi(P_DEM) from the series summaries (Fig. 4(c))", ("summaries+",), ("phi",),
           "grains.stages:_phi"),
     Stage("hysteresis", "the sweeps' measured cycle, pooled over packings (Fig. 5)", ("sweeps+",), ("hysteresis",),
@@ -180,20 +181,20 @@ STAGES = {s.name: s for s in (
     Stage("force-field", "the focused force on two planes, in dB (Fig. 2(b))", (), ("field",),
           "grains.stages:_force_field", lambda c, o: {"dem": c["dem"]}),
     Stage("export", "a saved state to extended XYZ or legacy VTK", ("state",), ("view",), "grains.stages:_export",
-          options=("pulse",), on_demand=True),
+          options=("pulse",), default_run=False),
     Stage("tradeoff-packing", "the packing of one setting of the speed/accuracy study", (), ("packing",),
           "grains.stages:_tradeoff_packing", lambda c, o: {**_setting(c, o), "seed": _packing_seed(c, o)},
-          ("setting",), dem=True, on_demand=True),
+          ("setting",), dem=True, default_run=False),
     Stage("tradeoff-series", "the series of one setting and amplitude of the study", ("packing",), ("series",),
           "grains.stages:_tradeoff_series",
           lambda c, o: {**_setting(c, o),
                         "P_DEM": _entry(c["tradeoff"]["pulses"]["amplitudes"], "tradeoff.pulses.amplitudes",
                                         "--amplitude", o["amplitude"]),
                         "n_pulses": c["tradeoff"]["pulses"]["n_pulses"], "maps": c["stress"]["maps"]},
-          ("setting", "amplitude"), dem=True, on_demand=True),
+          ("setting", "amplitude"), dem=True, default_run=False),
     Stage("tradeoff-collect", "cost and error of every setting of the study", ("packings+", "series+", "main+"),
           ("table", "statistics"), "grains.stages:_tradeoff_collect",
-          lambda c, o: {"config": {k: c[k] for k in ("dem", "packing", "pulses", "series", "tradeoff")}}, on_demand=True),
+          lambda c, o: {"config": {k: c[k] for k in ("dem", "packing", "pulses", "series", "tradeoff")}}, default_run=False),
 )}
 
 
@@ -221,6 +222,7 @@ class Figure:
     inputs: tuple[str, ...]
     category: str = "DEM"
     extra: dict = field(default_factory=dict)
+    default_run: bool | str = True   # as Stage.default_run
 
     def code(self) -> str:
         """Hash of the source that builds this figure: this table's :func:`plot` and the import closure
@@ -252,28 +254,31 @@ FIGURES = {f.name: f for f in (
     Figure("fig_model_fit", "the two-state model fitted to the DEM's pulse outcomes",
            "grains.figures.fig_model_fit:build", ("fit",), "model"),
     Figure("fig_scan", "the threshold scan: phi(P_DEM) of short chains, P_1/2 with its interval",
-           "grains.figures.fig_scan:build", ("scan",)),
+           "grains.figures.fig_scan:build", ("scan",), default_run="scan"),
     Figure("fig_resolution", "<C> and sd(dPi) by outcome against the coarse-graining width, per definition of Pi",
            "grains.figures.fig_resolution:build", ("resolution",)),
     Figure("fig_tradeoff", "speed against accuracy: cost and error of each knob",
-           "grains.figures.fig_tradeoff:build", ("table", "statistics"), "Trade-off"),
+           "grains.figures.fig_tradeoff:build", ("table", "statistics"), "Trade-off", default_run=False),
 )}
+
+
+def in_default_run(entry: Stage | Figure, config: dict) -> bool:
+    """Whether a stage or figure belongs to the default target of ``config``: its ``default_run``, or,
+    where that names a config section, whether ``config`` has it (the scan's where it scans, Movie 3's
+    where it publishes: one frame of the movie is a committed picture)."""
+    return entry.default_run if isinstance(entry.default_run, bool) else entry.default_run in config
+
+
+def main_figures(config: dict) -> list[str]:
+    """The names of the figures the default target of ``config`` builds."""
+    return [f.name for f in FIGURES.values() if in_default_run(f, config)]
 
 
 def run_codes(config: dict) -> dict:
     """{"stage:<name>" / "figure:<name>": code hash} of every stage and figure the default target of
-    ``config`` runs: the scan's where it has a scan section, Movie 3's where it publishes (one frame of
-    the movie is a committed picture), nothing else on demand."""
-    def in_run(s: Stage) -> bool:
-        if s.name.startswith("scan-"):
-            return "scan" in config
-        if s.name.startswith("movie"):
-            return "publish" in config
-        return not s.on_demand
-
-    codes = {f"stage:{s.name}": s.code() for s in STAGES.values() if in_run(s)}
-    codes.update({f"figure:{f.name}": f.code() for f in FIGURES.values()
-                  if f.name != "fig_tradeoff" and (f.name != "fig_scan" or "scan" in config)})
+    ``config`` runs."""
+    codes = {f"stage:{s.name}": s.code() for s in STAGES.values() if in_default_run(s, config)}
+    codes.update({f"figure:{name}": FIGURES[name].code() for name in main_figures(config)})
     return codes
 
 

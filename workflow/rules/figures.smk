@@ -38,11 +38,7 @@ FIGURE_INPUTS = {
         "statistics": "results/tradeoff/pulse_statistics.nc",
     },
 }
-MAIN_FIGURES = [
-    name
-    for name in grains_stages.FIGURES
-    if name != "fig_tradeoff" and (name != "fig_scan" or "scan" in config)
-]
+MAIN_FIGURES = grains_stages.main_figures(config)
 
 
 for fig in grains_stages.FIGURES.values():

@@ -2,14 +2,15 @@
 # small datasets they are drawn from, copied into config["publish"]["folder"] with provenance.nc (the
 # code hash of every stage and figure, the config, the package versions, each file's sha256). Only
 # where the config has a publish section (config/config.yaml); tests/test_published.py checks it.
+PUBLISHED = published_sources()
 
 
 rule publish_results:
     """Copy the figures and their small datasets into the tracked folder, with their provenance."""
     input:
-        files=published_sources(),
+        files=PUBLISHED,
     output:
-        [f"{config['publish']['folder']}/provenance.nc"] + [published_copy(f) for f in published_sources()],
+        [f"{config['publish']['folder']}/provenance.nc"] + [published_copy(f) for f in PUBLISHED],
     log:
         "results/logs/publish_results/publish.log",
     benchmark:
