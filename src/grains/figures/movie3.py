@@ -96,13 +96,17 @@ class Frames:
         ax.add_collection(self.discs)
         self.fig.colorbar(self.discs, ax=ax, location="top", shrink=0.7, aspect=30, extend="max",
                           label=style.axis_text(name, unit))
-        self.clock = ax.text(0.02, 0.97, "", transform=ax.transAxes, ha="left", va="top", zorder=4,
-                             bbox={"boxstyle": "round,pad=0.25", "facecolor": "white", "edgecolor": "none",
-                                   "alpha": 0.8})
-        ax.set_title(f"$P_{{DEM}}$ = {float(slab.P_DEM):g}, cut $|x| < {float(slab.slab_half_width):g}\\,d$",
+        # the clock and the scene as the axes' two titles, above the pile: over the grains they hid the top left
+        self.clock = ax.set_title(self._clock_text(0.0, False), loc="left")
+        ax.set_title(f"$P_{{DEM}}$ = {float(slab.P_DEM):g}\ncut $|x| < {float(slab.slab_half_width):g}\\,d$",
                      loc="right")
         self.fig.canvas.draw()                   # lay the figure out once, then keep it: no jitter
         self.fig.set_layout_engine("none")
+
+    @staticmethod
+    def _clock_text(time: float, on: bool) -> str:
+        """Two lines: the time since switch-on [sqrt(d/g)] and whether the force acts."""
+        return f"$t$ = {time:5.2f} {style.unit_text(units.TIME)}\nforce {'on' if on else 'off'}"
 
     def draw(self, i: int) -> None:
         frame = self.slab.isel(frame=i)
@@ -114,8 +118,7 @@ class Frames:
         self.discs.set_offsets(np.column_stack([frame.y.values[inside], frame.z.values[inside]]))
         self.discs.set_array(frame[self.colour].values[inside])
         on = bool(frame.force_on)
-        self.clock.set_text(f"$t$ = {float(frame.time):5.2f} {style.unit_text(units.TIME)}\n"
-                            f"force {'on' if on else 'off'}")
+        self.clock.set_text(self._clock_text(float(frame.time), on))
         self.clock.set_color(style.UNJAMMED if on else "k")
 
     def pixels(self) -> bytes:
