@@ -1,4 +1,3 @@
-from grains import io, stages
+from grains import stages
 
-with io.logging_to(snakemake.log[0]):
-    stages.run_rule(snakemake)
+stages.run_rule(snakemake)   # logs to the rule's log itself; a user-caused failure ends it with one line
