@@ -69,3 +69,15 @@ def test_resolution_request_adds_one_field_per_width_and_region():
 def test_unknown_stage_is_named():
     with pytest.raises(ValueError, match="stage = 'burst'"):
         resources.pulses_per_job(load("small.yaml"), "burst")
+
+
+def test_longest_chains_first_and_the_packings_before_them():
+    """The paper's statistics run the 200-pulse series first, the default scene its 52-pulse sweep; the
+    scan counts its coarse and fine chain in a row; without a scan section it has nothing to run."""
+    paper, default = load("paper.yaml"), load("config.yaml")
+    assert resources.chain_pulses(paper, "scan") == 8 + 16
+    assert resources.chain_pulses(default, "sweep") == 4 * (2 * 7 - 1)
+    assert resources.priorities(paper) == {"packing": 4, "series": 3, "sweep": 2, "scan": 1, "single": 0}
+    assert resources.priorities(default) == {"packing": 4, "sweep": 3, "series": 2, "scan": 1, "single": 0}
+    small = load("small.yaml")
+    assert resources.chain_pulses(small, "scan") == 0 and resources.priorities(small)["scan"] == 0

@@ -81,6 +81,25 @@ def dem_job(config: dict, stage: str) -> dict:
             "mem_mb": mem_mb(n, states_per_job(config, stage))}
 
 
+def chain_pulses(config: dict, stage: str) -> int:
+    """Pulses in a row on the longest path through the jobs of a chain stage: a series', a sweep's or a
+    single pulse's own; the scan's coarse chain then a fine one (the checkpoint between them picks the
+    fine amplitudes), or 0 where the config has no scan."""
+    if stage == "scan":
+        return sum(pulses_per_job(config, p) for p in ("bracket", "refine")) if "scan" in config else 0
+    return pulses_per_job(config, stage)
+
+
+def priorities(config: dict) -> dict[str, int]:
+    """Snakemake priority of each DEM stage (``packing``, ``series``, ``sweep``, ``scan``, ``single``):
+    the longest chains first (by :func:`chain_pulses`), so that on few cores the last jobs are short ones
+    and no long chain runs alone at the end; the packings above all, as a rule's priority does not reach
+    the jobs upstream of it. Ties keep this order: sweep, series, scan, single."""
+    chains = sorted(("sweep", "series", "scan", "single"), key=lambda s: -chain_pulses(config, s))
+    ranks = {s: len(chains) - 1 - i for i, s in enumerate(chains)}
+    return {"packing": len(chains), **ranks}
+
+
 # Measured: make_stress_maps took 1.8-3.9 s for 21 rest states of 1,000 grains (start included).
 SECONDS_PER_GRAIN_STATE = 2.0e-4
 # Measured: every other analysis and figure job took at most 10.5 s (default run), 12.3 s (tiny run).

@@ -32,6 +32,10 @@ def figure_code(name):
     return grains_stages.figure(name).code()
 
 
+# the longest DEM chains first, the packings before them (grains.resources.priorities)
+PRIORITY = grains_resources.priorities(config)
+
+
 def dem_job(stage):
     """Scheduler requests (runtime [min], mem_mb) of a DEM job of stage, from the scene (grains.resources)."""
     return grains_resources.dem_job(config, stage)

@@ -14,6 +14,7 @@ rule run_movie_pulse:
         "results/logs/run_movie_pulse/seed{seed}.log",
     benchmark:
         "results/benchmarks/run_movie_pulse/seed{seed}.tsv"
+    priority: PRIORITY["single"]
     threads: config["execution"]["dem_threads"]
     resources:
         mem_mb=dem_job("single")["mem_mb"],

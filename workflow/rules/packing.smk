@@ -10,8 +10,8 @@ rule make_packing:
     benchmark:
         "results/benchmarks/make_packing/seed{seed}.tsv"
     # first: a rule's priority does not reach the jobs upstream of it, so the packings the longest chains
-    # (the sweep, the scan) start from are rained before any job of priority 0 takes a core
-    priority: 2
+    # start from are rained before any chain takes a core
+    priority: PRIORITY["packing"]
     threads: config["execution"]["dem_threads"]
     resources:
         mem_mb=dem_job("packing")["mem_mb"],

@@ -14,6 +14,7 @@ rule run_single_pulse:
         "results/logs/run_single_pulse/{case}_seed{seed}.log",
     benchmark:
         "results/benchmarks/run_single_pulse/{case}_seed{seed}.tsv"
+    priority: PRIORITY["single"]
     threads: config["execution"]["dem_threads"]
     resources:
         mem_mb=dem_job("single")["mem_mb"],
@@ -38,6 +39,7 @@ rule run_pulse_series:
         "results/logs/run_pulse_series/{case}_seed{seed}.log",
     benchmark:
         "results/benchmarks/run_pulse_series/{case}_seed{seed}.tsv"
+    priority: PRIORITY["series"]
     threads: config["execution"]["dem_threads"]
     resources:
         mem_mb=dem_job("series")["mem_mb"],
@@ -62,9 +64,7 @@ rule run_amplitude_sweep:
         "results/logs/run_amplitude_sweep/seed{seed}.log",
     benchmark:
         "results/benchmarks/run_amplitude_sweep/seed{seed}.tsv"
-    # the longest job of the DAG: started as soon as its packing is (make_packing has priority 2), so that
-    # it never runs alone at the end
-    priority: 1
+    priority: PRIORITY["sweep"]
     threads: config["execution"]["dem_threads"]
     resources:
         mem_mb=dem_job("sweep")["mem_mb"],

@@ -17,8 +17,7 @@ rule run_scan_chain:
     wildcard_constraints:
         scan_pass="bracket|refine",
         amplitude=r"\d+(\.\d+)?",
-    # the scan is a chain of three steps (bracket, checkpoint, refine): its jobs go before the series
-    priority: 1
+    priority: PRIORITY["scan"]
     threads: config["execution"]["dem_threads"]
     resources:
         mem_mb=scan_job("mem_mb"),
