@@ -3,6 +3,7 @@ naming the file or argument, what is wrong and what is expected, and exit status
 traceback); a stage refuses an input of another kind or another scene before any step."""
 
 import json
+import os
 
 import numpy as np
 import pytest
@@ -102,8 +103,11 @@ def test_a_repeated_config_is_layered_as_the_workflow_layers_it(tmp_path, capsys
 
 
 def test_debug_shows_the_traceback(tmp_path):
+    """--debug re-raises, and for this call only: it once set GRAINS_DEBUG for the rest of the process,
+    so every later workflow test's jobs ran in debug mode."""
     with pytest.raises(FileError, match="no such file"):
         cli.main(["--debug", "export", str(tmp_path / "nope.nc"), str(tmp_path / "out.xyz")])
+    assert "GRAINS_DEBUG" not in os.environ
 
 
 # ----------------------------------------------------------------------------- scenes

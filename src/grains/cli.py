@@ -19,7 +19,6 @@ from __future__ import annotations
 
 import argparse
 import logging
-import os
 import sys
 
 from grains import config as config_mod
@@ -71,11 +70,9 @@ def main(argv: list[str] | None = None) -> int:
     unknown case, a bad config) prints one line ``grains STAGE: ...`` and returns 2; ``--debug`` (or
     GRAINS_DEBUG=1) shows the traceback instead."""
     args = _parser().parse_args(argv)
-    if args.debug:
-        os.environ["GRAINS_DEBUG"] = "1"
     logging.basicConfig(level=logging.INFO, stream=sys.stderr, format="%(asctime)s %(message)s")
     try:
-        with stages.one_line_failure(args.stage):
+        with stages.one_line_failure(args.stage, debug=args.debug):
             _dispatch(args)
     except SystemExit as stop:
         return int(stop.code)

@@ -353,13 +353,14 @@ def plot_rule(smk) -> None:
 
 
 @contextlib.contextmanager
-def one_line_failure(what: str):
+def one_line_failure(what: str, debug: bool = False):
     """A failure the user can cause (grains.errors.USER_ERRORS) ends the process with one line on
-    stderr, ``grains WHAT: MESSAGE``, and exit status 2; the traceback only with GRAINS_DEBUG=1."""
+    stderr, ``grains WHAT: MESSAGE``, and exit status 2; the traceback instead with ``debug`` or
+    GRAINS_DEBUG=1 in the environment."""
     try:
         yield
     except USER_ERRORS as err:
-        if os.environ.get("GRAINS_DEBUG"):
+        if debug or os.environ.get("GRAINS_DEBUG"):
             raise
         print(f"grains {what}: {err}", file=sys.stderr)
         raise SystemExit(2) from None
