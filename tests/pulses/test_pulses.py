@@ -1,9 +1,12 @@
 """Pulse protocols (Sec. III): one pulse, series with the unjamming rule, and resume after a kill."""
 
+import shutil
+
 import numpy as np
 import pytest
 import xarray as xr
 
+from grains import io
 from grains.dem.packing import rainfall
 from grains.dem.params import DEMParams, RainParams, RestCriterion
 from grains.pulses import checkpoint
@@ -70,6 +73,13 @@ def test_killed_series_resumes_bit_identical(packing, tmp_path):
     with pytest.raises(Interrupt):
         pulse_series(packing, DEM, PULSES, P, threads=1, checkpoint_dir=ck, after_pulse=kill)
     assert (ck / checkpoint.CHECKPOINT).exists()
+    # one file per pulse record, the restart state without them: a pulse's I/O does not grow with the series
+    assert sorted(f.name for f in ck.glob("pulse_*.nc")) == ["pulse_00001.nc", "pulse_00002.nc"]
+    assert "x_rest" not in io.read(ck / checkpoint.CHECKPOINT)
+    # a kill between pulse 3's record and its state: the orphan record is ignored and pulse 3 runs again
+    shutil.copy(ck / "pulse_00002.nc", ck / "pulse_00003.nc")
+    with pytest.raises(ConfigError, match="other amplitudes"):   # the first two pulses were at 3 and 1
+        pulse_series(packing, DEM, PULSES, [3.0, 2.0, 3.0], threads=1, checkpoint_dir=ck)
     done = []
     resumed = pulse_series(packing, DEM, PULSES, P, threads=1, checkpoint_dir=ck, after_pulse=done.append)
     assert done == [3]  # only the last pulse ran again

@@ -1,5 +1,7 @@
-"""Resumable series: after every pulse, the full restart state and the records so far, written
-atomically to one file; a rerun resumes from it.
+"""Resumable series: after every pulse, that pulse's record in a file of its own, then the full restart
+state with the number of pulses done, each written atomically; a rerun resumes from them. A pulse costs
+one record and one state of I/O however long the series (rewriting every record after every pulse
+was 18 % of a 200-pulse series' CPU on the paper's scene, and 15 GB written).
 
 The engine continues a reloaded state bit-identically, and every pulse, resumed or not, starts from a
 Simulation rebuilt from the saved state, so a killed and resumed series ends bit-identical to one that
@@ -24,7 +26,8 @@ from grains.dem.state import GrainState
 from grains.errors import ConfigError
 
 LOG = logging.getLogger("grains")
-CHECKPOINT = "checkpoint.nc"
+CHECKPOINT = "checkpoint.nc"      # the restart state, with the number of pulses done
+DONE = "pulses_done"
 
 
 def checkpoint_dir(root, rule: str, name: str, params: dict) -> Path:
@@ -35,24 +38,33 @@ def checkpoint_dir(root, rule: str, name: str, params: dict) -> Path:
 
 def resume(folder, P_DEM: np.ndarray, start: GrainState) -> tuple[GrainState, list[dict]]:
     """(state, records) to go on from: the checkpoint in ``folder`` if there is one (its amplitudes must
-    be the first of P_DEM), else ``start`` and no records."""
+    be the first of P_DEM), else ``start`` and no records. A record written after the last state (a
+    kill between the two writes) is left out: its pulse runs again."""
     ck = _file(folder)
     if ck is None or not ck.exists():
         return start, []
     saved = io.read(ck)
-    if not np.array_equal(saved["P_DEM"].values, P_DEM[: saved.sizes["pulse"]]):
+    done = int(saved.attrs[DONE])
+    saved_records = [io.read(_record_file(folder, k)) for k in range(done)]
+    amplitudes = np.concatenate([r["P_DEM"].values for r in saved_records]) if done else np.empty(0)
+    if not np.array_equal(amplitudes, P_DEM[:done]):
         raise ConfigError(f"checkpoint {ck} was made with other amplitudes; remove it to start afresh")
-    state, records = GrainState.from_dataset(saved), rest_records.records_from(saved)
-    LOG.info("resuming from %s after pulse %d of %d (t = %.2f)", ck, len(records), P_DEM.size, state.t)
+    state = GrainState.from_dataset(saved)
+    records = [r for one in saved_records for r in rest_records.records_from(one)]
+    LOG.info("resuming from %s after pulse %d of %d (t = %.2f)", ck, done, P_DEM.size, state.t)
     return state, records
 
 
-def save(folder, state: GrainState, records: xr.Dataset) -> None:
-    """The restart state and the records so far, atomically (io.write), in ``folder``."""
+def save(folder, state: GrainState, record: xr.Dataset, done: int) -> None:
+    """Pulse number ``done``'s record (a one-pulse records dataset), then the restart state after it, each
+    atomically (io.write), in ``folder``."""
     ck = _file(folder)
     if ck is not None:
         ck.parent.mkdir(parents=True, exist_ok=True)
-        io.write(xr.merge([state.to_dataset(), records], compat="override"), ck)
+        io.write(record, _record_file(folder, done - 1))
+        restart = state.to_dataset()
+        restart.attrs[DONE] = done
+        io.write(restart, ck)
 
 
 def remove(folder) -> None:
@@ -64,3 +76,8 @@ def remove(folder) -> None:
 
 def _file(folder) -> Path | None:
     return Path(folder) / CHECKPOINT if folder is not None else None
+
+
+def _record_file(folder, k: int) -> Path:
+    """The record of pulse k (0-based)."""
+    return Path(folder) / f"pulse_{k + 1:05d}.nc"

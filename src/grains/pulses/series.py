@@ -49,7 +49,7 @@ def pulse_series(packing: xr.Dataset, dem: dict, pulses: dict, P_DEM, threads: i
         cost = {key: cost[key] + sim.cost[key] for key in cost}
         skipped_steps += out["skipped_steps"]
         records.append(rest_records.record(out, sim.t, state, params))
-        checkpoint.save(checkpoint_dir, state, rest_records.records_dataset(records, P_DEM, V_tot))
+        checkpoint.save(checkpoint_dir, state, rest_records.records_dataset(records[-1:], P_DEM[k:], V_tot), k + 1)
         wall = time.perf_counter() - wall0
         eta = wall / (k + 1 - done0) * (n - k - 1)
         LOG.info("pulse %d of %d: P_DEM = %g, V/V_tot = %.3g, unjammed %s (%d grains moved > d), at rest %.2f "
