@@ -59,12 +59,12 @@ def test_the_record_covers_what_the_default_run_makes_and_nothing_on_demand():
         return set(stages.run_codes(config))
 
     bare, full = names({}), names({"scan": {}, "publish": {}})
-    assert full - bare == {"stage:scan-chain", "stage:scan-bracket", "stage:scan-threshold", "figure:fig_scan",
-                           "stage:movie-pulse", "stage:movie"}
-    assert names({"scan": {}}) - bare == {"stage:scan-chain", "stage:scan-bracket", "stage:scan-threshold",
-                                          "figure:fig_scan"}
+    scan = {"stage:scan-chain", "stage:scan-bracket", "stage:scan-threshold", "figure:fig_scan"}
+    assert full - bare == scan | {"stage:movie-pulse", "stage:movie"}
+    assert names({"scan": {}}) - bare == scan
     on_demand = {"stage:publish", "stage:export", "stage:tradeoff-packing", "stage:tradeoff-series",
                  "stage:tradeoff-collect", "figure:fig_tradeoff"}
     assert not full & on_demand
     assert {"stage:packing", "stage:pulse-series", "figure:fig7_stats"} <= bare
-    assert stages.main_figures({}) == [n.removeprefix("figure:") for n in stages.run_codes({}) if n.startswith("figure:")]
+    figures = [n.removeprefix("figure:") for n in stages.run_codes({}) if n.startswith("figure:")]
+    assert stages.main_figures({}) == figures

@@ -149,7 +149,8 @@ STAGES = {s.name: s for s in (
           "grains.stages:_scan_threshold", lambda c, o: {"level": _scan(c)["level"]}, default_run="scan"),
     Stage("publish", "the default run's figures and small datasets, copied with their provenance",
           ("files+",), ("provenance",), "grains.stages:_publish",
-          lambda c, o: {"config": c, "codes": run_codes(c), "folder": c["publish"]["folder"]}, default_run=False),
+          lambda c, o: {"config": c, "codes": run_codes(c), "folder": c["publish"]["folder"]},
+          default_run=False),
     Stage("phi", "phi(P_DEM) from the series summaries (Fig. 4(c))", ("summaries+",), ("phi",),
           "grains.stages:_phi"),
     Stage("hysteresis", "the sweeps' measured cycle, pooled over packings (Fig. 5)", ("sweeps+",), ("hysteresis",),
@@ -194,7 +195,8 @@ STAGES = {s.name: s for s in (
           ("setting", "amplitude"), dem=True, default_run=False),
     Stage("tradeoff-collect", "cost and error of every setting of the study", ("packings+", "series+", "main+"),
           ("table", "statistics"), "grains.stages:_tradeoff_collect",
-          lambda c, o: {"config": {k: c[k] for k in ("dem", "packing", "pulses", "series", "tradeoff")}}, default_run=False),
+          lambda c, o: {"config": {k: c[k] for k in ("dem", "packing", "pulses", "series", "tradeoff")}},
+          default_run=False),
 )}
 
 
