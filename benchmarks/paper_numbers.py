@@ -83,8 +83,10 @@ def main():
 
     fit = io.read(f / "model" / "dem_fit.nc")
     print("\n## The two-state model fitted to the DEM (units of P_DEM^2 = m g)")
+    open_names = fit.identifiable.attrs.get("unidentified", "").split()
     for name, est, low, high in zip(fit.parameter.values, fit.estimate.values, fit.lower.values, fit.upper.values):
-        print(f"  {name} = {est:.3g} [{low:.3g}, {high:.3g}]")
+        where = "not identified: the data drive it " + ("to 0" if name == "omega" else "to infinity")
+        print(f"  {name} = {est:.3g} " + (f"({where})" if name in open_names else f"[{low:.3g}, {high:.3g}]"))
 
     stats = io.read(f / "statistics" / "map_statistics.nc")
     print("\n## Pressure maps (Fig. 7), x-averaged, spacing/width as stress.maps")

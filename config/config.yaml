@@ -50,7 +50,9 @@ sweep:                   # the paper's DEM: one cycle on the rainfall packing (S
   seeds: [2]
   cycles: 1
   P_DEM: [9.0, 11.0, 12.0, 13.0, 14.0, 15.0, 16.0]
-model: {seed: 1, n_pulses: 1000, n_realizations: 20, cycle_realizations: 100}
+# 400 realizations of 1,000 pulses per amplitude: the model stays jammed or fluidized for hundreds of pulses,
+# so 20 left phi(sigma_p) of Fig. 4(c) jagged (mean |second difference| 0.04, 0.01 with 400); 400 cost 2 s
+model: {seed: 1, n_pulses: 1000, n_realizations: 400, cycle_realizations: 100}
 acoustics: {P_min: 1.0e+4, P_max: 1.0e+7, n_P: 61}
 stress:
   regimes: {jammed: P120, intermittent: P1325, fluidized: P150}

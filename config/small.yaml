@@ -43,7 +43,9 @@ sweep:                  # 2 cycles on each of 3 packings: the first cycle compac
   cycles: 2
   seeds: [1, 2, 3]
   P_DEM: [5.0, 5.25, 5.5, 5.75, 6.0, 6.25, 6.5, 6.75, 7.0]
-model: {seed: 1, n_pulses: 1000, n_realizations: 20, cycle_realizations: 100}
+# 400 realizations of 1,000 pulses per amplitude: the model stays jammed or fluidized for hundreds of pulses,
+# so 20 left phi(sigma_p) of Fig. 4(c) jagged (mean |second difference| 0.04, 0.01 with 400); 400 cost 2 s
+model: {seed: 1, n_pulses: 1000, n_realizations: 400, cycle_realizations: 100}
 acoustics: {P_min: 1.0e+4, P_max: 1.0e+7, n_P: 61}
 stress:
   regimes: {jammed: s50, intermittent: s60, fluidized: s70}

@@ -59,7 +59,7 @@ def test_fig4_maps_the_model_so_that_phi_one_half_coincide(tmp_path):
     """The model's sigma_half (0.8 MPa here) is drawn at the simulations' P_half (6.0)."""
     summary = xr.Dataset({"V": ("pulse", [0.1, 0.8, 0.2]), "unjammed": ("pulse", np.array([0, 1, 0], "i1"))},
                          coords={"pulse": [1, 2, 3], "P_DEM": ("pulse", [6.0] * 3)})
-    phi = xr.Dataset({"phi": ("P_DEM", [0.0, 0.5, 1.0]), "phi_err": ("P_DEM", [0.0, 0.1, 0.0])},
+    phi = xr.Dataset({"phi": ("P_DEM", [0.0, 0.5, 1.0]), "n_pulses": ("P_DEM", [16, 16, 16])},
                      coords={"P_DEM": [5.0, 6.0, 7.0], "P_half": 6.0})
     model = xr.Dataset({"phi": ("sigma_p", [0.0, 0.5, 1.0])}, coords={"sigma_p": [0.7, 0.8, 0.9], "sigma_half": 0.8})
     assert fig4_intermittency.model_scale(phi, model)[0] == pytest.approx(7.5)

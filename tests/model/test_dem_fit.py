@@ -59,11 +59,18 @@ def test_profile_intervals_of_the_fit_cover_the_truth(dem_like):
         assert np.isfinite(lo) or np.isfinite(hi), name
 
 
-def test_a_step_fit_is_flagged_as_not_identifiable():
-    """omega -> 0 with huge betas (what a 0-to-1 jump of the DEM's phi gives) is flagged; the
-    paper's parameters (omega/Sigma0 = 0.29, beta_j omega = 30) are not."""
-    from grains.model.dem_fit import identifiable_fit
+def test_a_fit_names_the_parameters_it_leaves_unidentified():
+    """omega -> 0 with huge betas (what a 0-to-1 jump of the DEM's phi gives) leaves all three open;
+    beta_f alone past 1e4 / omega (the default run's fit: 5.97e8 (m g)-1 at omega = 44 m g) names
+    beta_f alone, each threshold on its own side; the paper's parameters (omega/Sigma0 = 0.29,
+    beta_j omega = 30) leave nothing open."""
+    from grains.model.dem_fit import UNIDENTIFIED, unidentified
     from grains.model.two_state import PAPER, TwoStateParams
 
-    assert identifiable_fit(PAPER)
-    assert not identifiable_fit(TwoStateParams(Sigma0=25.0, omega=1e-10, beta_f=6e15, beta_j=1e3))
+    assert unidentified(PAPER) == []
+    assert unidentified(TwoStateParams(Sigma0=25.0, omega=1e-10, beta_f=6e15, beta_j=1e3)) == ["omega", "beta_f"]
+    assert unidentified(TwoStateParams(Sigma0=25.0, omega=1e-10, beta_f=6e15, beta_j=2e14)) == list(UNIDENTIFIED)
+    assert unidentified(TwoStateParams(Sigma0=161.0, omega=44.1, beta_f=5.97e8, beta_j=0.048)) == ["beta_f"]
+    assert unidentified(TwoStateParams(Sigma0=161.0, omega=44.1, beta_f=1e4 / 44.1 * 0.999, beta_j=0.048)) == []
+    assert unidentified(TwoStateParams(Sigma0=161.0, omega=161.0 * 1.001e-3, beta_f=1.0, beta_j=1.0)) == []
+    assert unidentified(TwoStateParams(Sigma0=161.0, omega=161.0 * 0.999e-3, beta_f=1.0, beta_j=1.0)) == ["omega"]

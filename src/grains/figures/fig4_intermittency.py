@@ -1,5 +1,5 @@
 """Fig. 4(b, c) (fig:intermittency), simulated half: V / V_max against pulse number at the
-intermittent amplitude; phi against P_DEM with binomial error bars and the two-state model line."""
+intermittent amplitude; phi against P_DEM with its 95 % Wilson intervals and the two-state model line."""
 
 from __future__ import annotations
 
@@ -35,15 +35,15 @@ def model_scale(phi, model) -> tuple[float, str]:
 
 
 def draw_fraction(ax, phi, model):
-    """phi against P_DEM (red squares, binomial error bars); model phi(sigma_p) on P_DEM = k sigma_p."""
+    """phi against P_DEM (red squares, 95 % Wilson intervals); model phi(sigma_p) on P_DEM = k sigma_p."""
     k, _ = model_scale(phi, model)
     ax.plot(k * model.sigma_p.values, model.phi.values, color="k", linewidth=0.8,
             label=f"model, $P_{{DEM}}$ = {k:.3g} $\\sigma_p$ / MPa")
-    ax.errorbar(phi.P_DEM, phi.phi, yerr=phi.phi_err, marker="s", markersize=3, linestyle="none",
-                capsize=1.5, color=style.UNJAMMED, mfc="none", label="DEM")
+    ax.errorbar(phi.P_DEM, phi.phi, yerr=style.fraction_errors(phi.phi, phi.n_pulses), marker="s", markersize=3,
+                linestyle="none", capsize=1.5, color=style.UNJAMMED, mfc="none", label="DEM, 95 % intervals")
     ax.set_ylim(-0.05, 1.05)
     ax.set_xlim(0.9 * float(phi.P_DEM.min()), 1.1 * float(phi.P_DEM.max()))
-    ax.legend(frameon=False, loc="upper left", bbox_to_anchor=(0.0, 0.9))
+    ax.legend(frameon=False, loc="lower right")   # phi rises left to right: that corner is free
     return style.label(ax, x="$P_{DEM}$", y="fraction of unjamming pulses, $\\phi$")
 
 

@@ -1,5 +1,5 @@
 """Two-state model fitted to the DEM (Sec. IV.B against Figs. 4(c), 5): (a) phi against P_DEM, DEM
-points with binomial errors and the fitted model's stationary phi; (b) the sweep: per-step fraction
+points with 95 % Wilson intervals and the fitted model's stationary phi; (b) the sweep: per-step fraction
 of unjamming pulses of the DEM and of the fitted model on the same steps (mean +- sd over
 realizations), with the DEM's V / V_max in gray."""
 
@@ -13,7 +13,13 @@ BRANCHES = ((1, "^", "increasing"), (0, "v", "decreasing"))
 SYMBOLS = {"Sigma0": "$\\Sigma_0$", "omega": "$\\omega$", "beta_f": "$\\beta_f$", "beta_j": "$\\beta_j$"}
 
 
-def _interval(fit, name) -> str:
+UNBOUNDED = {"omega": "$\\omega \\to 0$", "beta_f": "$\\beta_f \\to \\infty$", "beta_j": "$\\beta_j \\to \\infty$"}
+
+
+def _interval(fit, name, open_names) -> str:
+    """One parameter's estimate and interval; a parameter the fit leaves open by where it is driven."""
+    if name in open_names:
+        return f"{UNBOUNDED[name]} (not identified)"
     row = fit.sel(parameter=name)
     est, lo, hi = (float(row[k]) for k in ("estimate", "lower", "upper"))
     unit = str(row.parameter_units.values)
@@ -23,18 +29,19 @@ def _interval(fit, name) -> str:
 
 
 def draw_fraction(ax, fit):
-    """DEM phi(P_DEM) (red squares, binomial errors); fitted model phi with its sd band (black)."""
+    """DEM phi(P_DEM) (red squares, 95 % Wilson intervals); fitted model phi with its sd band (black);
+    the estimates, each parameter the fit leaves unidentified (grains.model.dem_fit.unidentified) shown by
+    where the data drive it instead of an estimate that means nothing."""
     P, phi, sd = fit.P_model.values, fit.phi_model.values, fit.phi_model_sd.values
     ax.fill_between(P, phi - sd, phi + sd, color="0.85", linewidth=0)
     ax.plot(P, phi, color="k", linewidth=0.8, label="fitted model")
-    ax.errorbar(fit.P_DEM, fit.phi_dem, yerr=fit.phi_dem_err, marker="s", markersize=3, linestyle="none",
-                capsize=1.5, color=style.UNJAMMED, mfc="none", label="DEM")
+    ax.errorbar(fit.P_DEM, fit.phi_dem, yerr=style.fraction_errors(fit.phi_dem, fit.n_pulses_dem), marker="s",
+                markersize=3, linestyle="none", capsize=1.5, color=style.UNJAMMED, mfc="none",
+                label="DEM, 95 % intervals")
     ax.set_ylim(-0.05, 1.05)
     ax.legend(frameon=False, loc="lower right")
-    text = "\n".join(_interval(fit, n) for n in fit.parameter.values)
-    if "identifiable" in fit and not int(fit.identifiable):
-        text = ("degenerate fit: P($\\Sigma$) collapses to one $\\Sigma_0$ ($\\omega \\to 0$);\n"
-                "what intermittency there is comes from the activation\n") + text
+    open_names = fit.identifiable.attrs.get("unidentified", "").split()
+    text = "\n".join(_interval(fit, n, open_names) for n in fit.parameter.values)
     ax.text(0.02, 0.86, f"ML fit, {float(fit.level):g} profile intervals\n{text}", transform=ax.transAxes, ha="left",
             va="top", fontsize=5.5)
     return style.label(ax, x="$P_{DEM}$", y="fraction of unjamming pulses, $\\phi$")

@@ -11,8 +11,10 @@ MARKERS = {"gaussian": "o", "uniform": "s", "lognormal": "^"}
 def draw_distributions(ax, ds):
     for name in ds.distribution.values:
         phi = ds.phi.sel(distribution=name)
-        ax.plot(ds.sigma_p, phi, label=f"{name}: phi = 1/2 at {float(ds.sigma_half.sel(distribution=name)):.3f}")
-    ax.legend(fontsize="small", frameon=False)
+        ax.plot(ds.sigma_p, phi, label=f"{name}, {float(ds.sigma_half.sel(distribution=name)):.3f}")
+    # short entries in the free bottom-right corner, under the latest (lognormal) rise
+    ax.legend(fontsize="small", frameon=False, loc="lower right", handlelength=1.2,
+              title=f"$\\phi$ = 1/2 at [{style.unit_text(style.unit_of(ds.sigma_p))}]", title_fontsize="small")
     return style.label(ax, x=ds.sigma_p, y=ds.phi)
 
 
@@ -27,13 +29,15 @@ def draw_thresholds(ax, study):
             labels.append("paper")
         else:
             base = float(study[varied].values[0])
-            labels.append(f"{varied} x {float(study[varied].values[c]) / base:g}")
-    ax.plot(k, study.sigma_half, "o", color="k", label="phi = 1/2 (constant sigma_p)")
+            labels.append(f"{style.typeset_symbols(varied)} $\\times$ {float(study[varied].values[c]) / base:g}")
+    ax.plot(k, study.sigma_half, "o", color="k", label="$\\phi$ = 1/2 (constant $\\sigma_p$)")
     ax.plot(k, study.sigma_up, "^", color=style.UNJAMMED, label="cycle, increasing")
     ax.plot(k, study.sigma_down, "v", color=style.JAMMED, label="cycle, decreasing")
     ax.set_xticks(k, labels, rotation=60, ha="right", fontsize="small")
     ax.set_ylabel(style.axis_text("$\\sigma_p$", style.unit_of(study.sigma_half)))
-    ax.legend(fontsize="small", frameon=False)
+    # above the axes: the thresholds fill the whole height
+    ax.legend(fontsize="x-small", frameon=False, loc="lower left", bbox_to_anchor=(0.0, 1.0), ncols=3,
+              borderaxespad=0.1, handlelength=1.0, columnspacing=1.0)
     return ax
 
 

@@ -17,6 +17,8 @@ import numpy as np
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from grains.analysis.scan import wilson_interval
+
 COLUMN = 3.4  # revtex column width [in]
 PAGE = 7.0  # revtex page width [in]
 JAMMED = "tab:blue"  # blue: jammed pulses, experiments (Figs. 4, 5, 7)
@@ -143,12 +145,24 @@ def axis_text(name: str, unit: str = "1", reduced: bool | None = None) -> str:
     return f"{name} [{unit}]" if unit else name
 
 
+# the paper's symbols as long_names spell them (plain text in the datasets), typeset in axis labels
+SYMBOLS = {"sigma_p": r"$\sigma_p$", "P_DEM": r"$P_{DEM}$", "phi": r"$\phi$", "Sigma0": r"$\Sigma_0$",
+           "omega": r"$\omega$", "beta_f": r"$\beta_f$", "beta_j": r"$\beta_j$", "n_p": r"$n_p$",
+           "V_f": r"$V_f$", "V_tot": r"$V_{tot}$"}
+_SYMBOL = re.compile(r"(?<![\w$\\])(" + "|".join(SYMBOLS) + r")(?![\w$])")   # not inside mathtext
+
+
+def typeset_symbols(name: str) -> str:
+    """A long_name with the paper's symbols (:data:`SYMBOLS`, whole words only) as mathtext."""
+    return _SYMBOL.sub(lambda m: SYMBOLS[m.group(1)], name)
+
+
 def _text(quantity) -> str:
-    """'long_name [unit]' from an xarray variable's attrs, the unit typeset; a plain string as is."""
+    """'long_name [unit]' from an xarray variable's attrs, its symbols and unit typeset; a string as is."""
     if isinstance(quantity, str):
         return quantity
     attrs = quantity.attrs
-    name = attrs.get("long_name", quantity.name or "")
+    name = typeset_symbols(attrs.get("long_name", quantity.name or ""))
     if attrs.get("reduced_units"):
         return axis_text(name, attrs["reduced_units"], reduced=True)
     return axis_text(name, attrs.get("units", "1"), reduced=False)
@@ -161,6 +175,15 @@ def branch_lines(branch) -> dict:
     down = ~up
     down[np.flatnonzero(up)[-1]] = True
     return {1: up, 0: down}
+
+
+def fraction_errors(phi, n, level: float = 0.95) -> np.ndarray:
+    """Error bars (2, size) of fractions phi of n pulses: their Wilson interval at ``level``, as the
+    threshold scan's. Unlike a standard error sqrt(phi (1 - phi) / n) it never reaches past 0 or 1 and
+    keeps a width at phi = 0 or 1 (0 of 16 pulses still allows phi up to 0.19)."""
+    phi, n = np.asarray(phi, float), np.asarray(n, float)
+    low, high = wilson_interval(np.rint(phi * n), n, level)
+    return np.maximum(np.vstack([phi - low, high - phi]), 0.0)   # an end at 0 or 1 is exact only to rounding
 
 
 def label(ax, x=None, y=None):

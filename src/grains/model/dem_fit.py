@@ -169,14 +169,16 @@ def fit_stage(summaries, sweeps, fit_cfg: dict) -> xr.Dataset:
     start = two_state.TwoStateParams(**cfg["start"]) if "start" in cfg else default_start(phi, float(cfg["scale"]))
     result = likelihood.fit(data, start, n_bins=int(cfg["n_bins"]))
     data_vars, coords = _parameter_vars(data, result, cfg)
-    identifiable = identifiable_fit(result.params)
-    if not identifiable:
-        LOG.warning("fit: the data do not identify the model (omega/Sigma0 = %.3g, beta_j omega = %.3g): the "
-                    "DEM's phi jumps from 0 to 1 between neighbouring amplitudes; the estimates are a step",
-                    result.params.omega / abs(result.params.Sigma0), result.params.beta_j * result.params.omega)
-    data_vars["identifiable"] = ((), np.int8(identifiable), {
+    missing = unidentified(result.params)
+    for name in missing:
+        LOG.warning("fit: the data do not identify %s (omega/Sigma0 = %.3g, beta_f omega = %.3g, beta_j omega = "
+                    "%.3g): %s", name, result.params.omega / abs(result.params.Sigma0),
+                    result.params.beta_f * result.params.omega, result.params.beta_j * result.params.omega,
+                    UNIDENTIFIED[name])
+    data_vars["identifiable"] = ((), np.int8(not missing), {
         **plain("the fit is identifiable: omega/Sigma0 >= 1e-3 and beta omega <= 1e4"),
-        "flag_values": np.array([0, 1], "i1"), "flag_meanings": "degenerate identifiable"})
+        "flag_values": np.array([0, 1], "i1"), "flag_meanings": "degenerate identifiable",
+        "unidentified": " ".join(missing)})   # the parameters the data leave open, keys of UNIDENTIFIED
 
     data_vars.update({
         "phi_dem": ("P_DEM", phi.phi.values, plain("DEM: fraction of pulses that unjam, phi")),
@@ -205,13 +207,24 @@ def fit_stage(summaries, sweeps, fit_cfg: dict) -> xr.Dataset:
     return out
 
 
-def identifiable_fit(params: two_state.TwoStateParams) -> bool:
-    """Whether a fit is more than a step: P(Sigma) keeps a width (omega/|Sigma0| >= 1e-3) and the
-    activation stays finite on that width (beta_f omega, beta_j omega <= 1e4). A DEM phi that jumps
-    from 0 to 1 between neighbouring amplitudes drives omega to 0 and the betas to infinity; a phi(P)
-    that the activation alone can explain drives omega to 0 with finite betas."""
-    width = params.omega / max(abs(params.Sigma0), 1e-300)
-    return bool(width >= 1e-3 and params.beta_f * params.omega <= 1e4 and params.beta_j * params.omega <= 1e4)
+# what each unidentified direction of a fit means, in the model's terms (Sec. IV.B)
+UNIDENTIFIED = {
+    "omega": "P(Sigma) collapses to one Sigma0 (omega -> 0): what intermittency there is comes from the activation",
+    "beta_f": "beta_f -> infinity: no activation after an unjamming pulse; the next one unjams only if the "
+              "newly drawn Sigma lies below sigma_p",
+    "beta_j": "beta_j -> infinity: no activation of a jammed pile; it unjams only once sigma_p exceeds its Sigma",
+}
+
+
+def unidentified(params: two_state.TwoStateParams) -> list[str]:
+    """The parameters a fit leaves unidentified (keys of :data:`UNIDENTIFIED`): omega when P(Sigma)
+    has no width (omega/|Sigma0| < 1e-3), beta_f or beta_j when that activation vanishes on the width
+    of P(Sigma) (beta omega > 1e4). A DEM phi that jumps from 0 to 1 between neighbouring amplitudes
+    drives omega to 0 and the betas to infinity; a phi(P) that the activation alone can explain drives
+    omega to 0 with finite betas; series in which an unjamming pulse is followed by another no more
+    often than a fresh draw of Sigma explains drive beta_f alone to infinity."""
+    out = ["omega"] if params.omega / max(abs(params.Sigma0), 1e-300) < 1e-3 else []
+    return out + [name for name in ("beta_f", "beta_j") if getattr(params, name) * params.omega > 1e4]
 
 
 def parameters(fit: xr.Dataset) -> two_state.TwoStateParams:
