@@ -53,6 +53,11 @@ def test_fig3_outlines_only_the_fluidized_region():
                 for ax in fields]
     assert contours[0] == 0 and contours[1] > 0
     assert len(fig.axes[3].get_lines()) == 3 + 1  # three traces and the switch-off line
+    # one logarithmic scale for the three fields, from the floor to the fastest: speed 1 is its top colour,
+    # a speed below the floor its bottom (white), a cell at rest left blank
+    mesh = fields[2].collections[0]
+    assert (mesh.norm.vmin, mesh.norm.vmax) == (fig3_unjamming.SPEED_FLOOR, 1.0)
+    assert mesh.norm(1.0) == 1.0 and mesh.norm(1e-6) == 0.0 and mesh.norm(10.0 * fig3_unjamming.SPEED_FLOOR) > 0.0
 
 
 def test_fig4_maps_the_model_so_that_phi_one_half_coincide(tmp_path):

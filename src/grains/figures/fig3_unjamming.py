@@ -4,19 +4,25 @@ with the fluidized region outlined; (h) V_f / V_tot against time, one curve per 
 from __future__ import annotations
 
 import numpy as np
+from matplotlib.colors import LogNorm
 
 from grains import units
 from grains.figures import style
 
 FLUIDIZED_LEVEL = 0.5  # outline: cells whose grains were counted in V_f during more than half the frames
+# bottom of the logarithmic speed scale [sqrt(g d)]: on the paper's scene the pulse-averaged speeds span
+# 1e-5 (far from the focus at P_DEM = 6) to 3 (at the focus at 15), the recirculation around the
+# focus 1e-3 to 1e-1: a linear scale showed only the focus
+SPEED_FLOOR = 1.0e-3
 
 
 def draw_velocity_field(ax, single, vmax=None, top=None):
-    """Speed of the pulse-averaged velocity (colour), its direction (arrows), fluidized region (red line)."""
+    """Speed of the pulse-averaged velocity (colour, logarithmic from :data:`SPEED_FLOOR`: slower is
+    white), its direction (arrows), fluidized region (red line)."""
     speed = single.speed.values
     vmax = np.nanmax(speed) if vmax is None else vmax
-    im = ax.pcolormesh(single.y, single.z, speed, cmap="Greys", vmin=0.0, vmax=vmax, shading="nearest",
-                       rasterized=True)
+    colours = LogNorm(vmin=SPEED_FLOOR, vmax=max(vmax, 10.0 * SPEED_FLOOR), clip=True)
+    im = ax.pcolormesh(single.y, single.z, speed, cmap="Greys", norm=colours, shading="nearest", rasterized=True)
     Y, Z = np.meshgrid(single.y.values, single.z.values)
     norm = np.where(speed > 0.05 * vmax, speed, np.nan)  # directions only where the grains move
     ax.quiver(Y, Z, single.u_y.values / norm, single.u_z.values / norm, color="tab:blue", angles="xy",
