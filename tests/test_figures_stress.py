@@ -45,7 +45,7 @@ def test_fig6_draws_the_chains_and_the_mean_pressure_map(tmp_path, regime_maps):
     ends = np.stack([np.stack([chains.y_i, chains.z_i], -1), np.stack([chains.y_j, chains.z_j], -1)], 1)
     np.testing.assert_array_equal(np.array(segments.get_segments()), ends)
     np.testing.assert_allclose(segments.get_linewidths(), fig6_chains.MAX_WIDTH * np.array([1.0, 0.5, 0.25]))
-    assert ax_a.get_title(loc="right") == "plane $x$ = 0"
+    assert ax_a.get_title(loc="right") == "plane $x$ = 0\none state"
     assert ax_a.get_xlim() == ax_b.get_xlim() and ax_a.get_ylim() == ax_b.get_ylim()
     (mesh,) = [c for c in ax_b.collections if isinstance(c, QuadMesh)]
     np.testing.assert_array_equal(np.asarray(mesh.get_array()).reshape(mean.Pi.shape), mean.Pi.values)
@@ -56,7 +56,9 @@ def test_fig6_draws_the_chains_and_the_mean_pressure_map(tmp_path, regime_maps):
     box, bar_box = ax_b.get_position(), bar.get_position()
     assert np.isclose(bar_box.y0, box.y0) and np.isclose(bar_box.y1, box.y1) and bar_box.x0 > box.x1
     assert box.height > 0.5                               # the maps fill the canvas, less titles and labels
-    assert ax_b.get_title(loc="right") == "$P_{DEM}$ = 10, 20 states"
+    assert ax_b.get_title(loc="right") == "$P_{DEM}$ = 10\n20 states"
+    (b_letter,) = [t for t in ax_b.texts if t.get_text() == "(b)"]   # the letter clear of the title
+    assert b_letter.get_window_extent().x1 < ax_b._right_title.get_window_extent().x0
     for ax, letter in ((ax_a, "(a)"), (ax_b, "(b)")):
         assert (ax.get_xlabel(), ax.get_ylabel()) == ("$y$ [$d$]", "$z$ [$d$]") and letter in _letters(ax)
     check_written(tmp_path, fig, "fig6")
@@ -144,3 +146,8 @@ def test_fig_resolution_draws_C_and_the_increments_against_the_width_with_the_pa
                                                          "unjammed pulse", "jammed pulse"]
     assert all(letter in _letters(ax) for ax, letter in zip(fig.axes, ("(a)", "(b)")))
     check_written(tmp_path, fig, "fig_resolution")
+
+
+def test_the_log_axis_of_the_increments_labels_one_two_five_as_plain_numbers():
+    labels = [fig_resolution.one_two_five(v) for v in (1.0, 2.0, 3.0, 5.0, 7.0, 10.0, 20.0, 50.0, 60.0, 0.2, 0.0)]
+    assert labels == ["1", "2", "", "5", "", "10", "20", "50", "", "0.2", ""]

@@ -11,8 +11,8 @@ from grains import units
 from grains.figures import style
 
 BAR_WIDTH = 0.06  # colour bar of (b), in fractions of the map's width
-MAP_WIDTH = 1.2  # width of one map [in]: the column less the y labels, tick labels and (b)'s colour bar
-FRAME = 0.6  # title, x tick labels and x label above and below a map [in]
+MAP_WIDTH = 1.0  # width of one map [in]: the column less the y labels, tick labels and (b)'s colour bar
+FRAME = 0.75  # two-line title, x tick labels and x label above and below a map [in]
 MAX_WIDTH = 2.5  # line width of the largest normal force [pt]
 PHI_MIN = 0.3  # streamlines only inside the packing (mean packing fraction above this)
 
@@ -27,7 +27,7 @@ def draw_chains(ax, chains):
     ax.add_collection(LineCollection(segments, linewidths=widths, colors=style.UNJAMMED, capstyle="round"))
     ax.set_aspect("equal")
     ax.autoscale_view()
-    ax.set_title(f"plane $x$ = {float(chains.x0):g}", loc="right")
+    ax.set_title(f"plane $x$ = {float(chains.x0):g}\none state", loc="right")
     return _label_yz(ax)
 
 
@@ -42,7 +42,8 @@ def draw_pressure(ax, mean):
     ax.streamplot(mean.y.values, mean.z.values, mean.u_y.values / norm, mean.u_z.values / norm, color="k",
                   linewidth=0.5, density=1.2, arrowstyle="-", broken_streamlines=False)
     ax.set_aspect("equal")
-    ax.set_title(f"$P_{{DEM}}$ = {float(mean.P_DEM):g}, {int(mean.n_rest)} states", loc="right")
+    # two short lines: one line ran wider than the map, into the panel letter
+    ax.set_title(f"$P_{{DEM}}$ = {float(mean.P_DEM):g}\n{int(mean.n_rest)} states", loc="right")
     return _label_yz(ax)
 
 

@@ -6,7 +6,9 @@ and the paper's values as marks (the sd of C as a band) with their labels
 
 from __future__ import annotations
 
+import numpy as np
 from matplotlib.lines import Line2D
+from matplotlib.ticker import FuncFormatter
 
 from grains import units
 from grains.figures import style
@@ -73,8 +75,18 @@ def draw_increments(ax, ds):
     ax.set_yscale("log")
     bottom, top = ax.get_ylim()
     ax.set_ylim(bottom, top * 1.6)                      # room for the upper mark's label
+    ax.yaxis.set_major_formatter(FuncFormatter(one_two_five))
+    ax.yaxis.set_minor_formatter(FuncFormatter(one_two_five))
     unit = style.unit_of(ds.dPi_sd, units.STRESS)
     return style.label(ax, x=_width_label(ds), y=style.axis_text("sd($\\delta\\Pi$)", unit))
+
+
+def one_two_five(value, _position=None) -> str:
+    """A log axis' tick label: 1, 2 and 5 times a power of ten as plain numbers (2, 5, 10, 20), others blank."""
+    if value <= 0:
+        return ""
+    mantissa = value / 10.0 ** np.floor(np.log10(value))
+    return f"{value:g}" if any(np.isclose(mantissa, (1.0, 2.0, 5.0))) else ""
 
 
 def legend_handles() -> list:
