@@ -10,7 +10,6 @@ import numpy as np
 from grains.figures import style
 
 BRANCHES = ((1, "^", "increasing"), (0, "v", "decreasing"))
-SYMBOLS = {"Sigma0": "$\\Sigma_0$", "omega": "$\\omega$", "beta_f": "$\\beta_f$", "beta_j": "$\\beta_j$"}
 
 
 UNBOUNDED = {"omega": "$\\omega \\to 0$", "beta_f": "$\\beta_f \\to \\infty$", "beta_j": "$\\beta_j \\to \\infty$"}
@@ -25,7 +24,7 @@ def _interval(fit, name, open_names) -> str:
     unit = str(row.parameter_units.values)
     end = lambda v: f"{v:.3g}" if np.isfinite(v) else "unbounded"  # noqa: E731
     bounds = f" [{end(lo)}, {end(hi)}]" if np.isfinite(lo) or np.isfinite(hi) else ""
-    return f"{SYMBOLS[name]} = {est:.3g}{bounds} {style.unit_text(unit)}".rstrip()
+    return f"{style.SYMBOLS[name]} = {est:.3g}{bounds} {style.unit_text(unit)}".rstrip()
 
 
 def draw_fraction(ax, fit):

@@ -170,11 +170,11 @@ def fit_stage(summaries, sweeps, fit_cfg: dict) -> xr.Dataset:
     result = likelihood.fit(data, start, n_bins=int(cfg["n_bins"]))
     data_vars, coords = _parameter_vars(data, result, cfg)
     missing = unidentified(result.params)
-    for name in missing:
+    if missing:
         LOG.warning("fit: the data do not identify %s (omega/Sigma0 = %.3g, beta_f omega = %.3g, beta_j omega = "
-                    "%.3g): %s", name, result.params.omega / abs(result.params.Sigma0),
+                    "%.3g): %s", ", ".join(missing), result.params.omega / abs(result.params.Sigma0),
                     result.params.beta_f * result.params.omega, result.params.beta_j * result.params.omega,
-                    UNIDENTIFIED[name])
+                    "; ".join(UNIDENTIFIED[name] for name in missing))
     data_vars["identifiable"] = ((), np.int8(not missing), {
         **plain("the fit is identifiable: omega/Sigma0 >= 1e-3 and beta omega <= 1e4"),
         "flag_values": np.array([0, 1], "i1"), "flag_meanings": "degenerate identifiable",
