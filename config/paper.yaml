@@ -34,13 +34,17 @@ pulses:
 scan:                   # both packings: 8 pulses per chain on the bracket, 16 on 6 amplitudes inside it
   bracket: {P_DEM: [10.0, 12.0, 14.0, 16.0], n_pulses: 8}
   refine: {n_points: 6, n_pulses: 16, resolution: 0.25}
-# The amplitudes of config/config.yaml, chosen by its threshold scan (P_1/2 = 13.29 there; see its header)
+# The amplitudes of config/config.yaml, chosen by its threshold scan (P_1/2 = 13.29 there; see its header).
+# The trio of Figs. 4(b), 6 and 7 is re-chosen from these 200-pulse series themselves (measured 2026-12-18,
+# docs/paper.md): a pile pulsed for hundreds of pulses unjams more easily than the fresh rainfall packing the
+# scan's short chains sample, phi = 9/200 at 12, 88/200 at 12.75, 138/200 at 13.25, 194/200 at 14, 200/200
+# at 15, so the phi ~ 1/2 regime is P1275 here (P1325 in the 16-pulse default)
 single:
   cases: {P60: 6.0, P1275: 12.75, P150: 15.0}
 series:
   n_pulses: 200
   cases: {P120: 12.0, P1275: 12.75, P1325: 13.25, P140: 14.0, P150: 15.0}
-  intermittent: P1325
+  intermittent: P1275
 sweep:
   n_per_step: 5
   seeds: [2]            # the one packing the series leave alone
@@ -52,7 +56,7 @@ sweep:
 model: {seed: 1, n_pulses: 1000, n_realizations: 400, cycle_realizations: 100}
 acoustics: {P_min: 1.0e+4, P_max: 1.0e+7, n_P: 61}
 stress:
-  regimes: {jammed: P120, intermittent: P1325, fluidized: P150}   # the analogs of Fig. 7(c)'s P_DEM = 9, 10, 11
+  regimes: {jammed: P120, intermittent: P1275, fluidized: P150}   # the analogs of Fig. 7(c)'s P_DEM = 9, 10, 11
   maps: {spacing: 0.5, width: 1.0}
   statistics: {bins: 60, tail_quantile: 0.9, phi_min: 0.3, focal_k: 2.0}
   chains: {x0: 0.0, half_width: 0.5}
