@@ -181,13 +181,13 @@ def test_layering_changes_neither_input():
 
 def test_load_layers_files_in_order_and_names_them(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
-    (tmp_path / "a.yaml").write_text("series: {n_pulses: 7, cases: {P120: 12.0, P1325: 13.25}}\n"
-                                     "stress: {regimes: {jammed: P120, fluidized: P1325}}\n")
+    (tmp_path / "a.yaml").write_text("series: {n_pulses: 7, cases: {P120: 12.0, P1275: 12.75}}\n"
+                                     "stress: {regimes: {jammed: P120, fluidized: P1275}}\n")
     (tmp_path / "b.yaml").write_text("series: {n_pulses: 9}\n")
     (tmp_path / "empty.yaml").write_text("# nothing\n")
     cfg = config.load(ROOT / "config" / "paper.yaml", "a.yaml", "b.yaml", "empty.yaml")
-    assert cfg["series"]["n_pulses"] == 9 and cfg["series"]["cases"] == {"P120": 12.0, "P1325": 13.25}
-    assert cfg["stress"]["regimes"] == {"jammed": "P120", "intermittent": "P1325", "fluidized": "P1325"}
+    assert cfg["series"]["n_pulses"] == 9 and cfg["series"]["cases"] == {"P120": 12.0, "P1275": 12.75}
+    assert cfg["stress"]["regimes"] == {"jammed": "P120", "intermittent": "P1275", "fluidized": "P1275"}
     with pytest.raises(ConfigError) as info:
         config.load(ROOT / "config" / "paper.yaml", "a.yaml", overrides={"series": {"cases": {"z": -1.0}}})
     assert str(info.value).splitlines() == [

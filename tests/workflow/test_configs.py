@@ -166,7 +166,7 @@ def test_override_example_replaces_and_merges_as_documented(tmp_path):
     (tmp_path / "my.yaml").write_text(override)
     paper = grains_config.load(ROOT / "config" / "paper.yaml")
     cfg = grains_config.load(ROOT / "config" / "paper.yaml", tmp_path / "my.yaml")
-    assert cfg["series"]["cases"] == {"P125": 12.5, "P1325": 13.25, "P150": 15.0}
+    assert cfg["series"]["cases"] == {"P125": 12.5, "P1275": 12.75, "P150": 15.0}
     assert cfg["series"]["n_pulses"] == 20 and cfg["series"]["intermittent"] == paper["series"]["intermittent"]
     assert cfg["stress"]["regimes"] == {**paper["stress"]["regimes"], "jammed": "P125"}
     assert cfg["packing"]["seeds"] == [1, 2, 3] and cfg["packing"]["rain"] == paper["packing"]["rain"]
@@ -181,7 +181,7 @@ def test_override_example_dry_run(repo):
     (repo / "my.yaml").write_text(override)
     text = dry_run(repo, words)
     jobs = planned(text)
-    assert names(text) == {"series": {"P125", "P1325", "P150"}, "single": {"P60", "P1275", "P150"},
+    assert names(text) == {"series": {"P125", "P1275", "P150"}, "single": {"P60", "P1275", "P150"},
                            "packing": {"1", "2", "3"}, "sweep": {"2"}}
     assert (jobs["run_pulse_series"], jobs["make_packing"], jobs["run_amplitude_sweep"], jobs["make_stress_maps"]) \
         == (3, 3, 1, 3)
