@@ -32,7 +32,7 @@ def _chains():
 def test_fig6_draws_the_chains_and_the_mean_pressure_map(tmp_path, regime_maps):
     """(a): one circle per grain section, one segment per contact of the slab from centre to centre,
     widths MAX_WIDTH f_n / max f_n, in the window of (b); (b): <Pi>(y, z) cell for cell, a colour bar,
-    streamlines, P_DEM and the number of rest states in the title; both panels lettered; the files
+    stress trajectories, P_DEM and the number of rest states in the title; both panels lettered; the files
     are written."""
     chains = _chains()
     mean = maps.mean_map(regime_maps["intermittent"])

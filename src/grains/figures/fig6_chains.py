@@ -1,5 +1,5 @@
 """Fig. 6 (fig:chains): (a) force chains across the focal plane x = 0 of a packing at rest; (b) mean
-pressure map <Pi>, over x and rest states, with streamlines of the most compressive principal direction."""
+pressure map <Pi>, over x and rest states, with the trajectories of the most compressive principal axis."""
 
 from __future__ import annotations
 
@@ -8,13 +8,15 @@ from matplotlib.collections import LineCollection, PatchCollection
 from matplotlib.patches import Circle
 
 from grains import units
+from grains.analysis import trajectories
 from grains.figures import style
 
 BAR_WIDTH = 0.06  # colour bar of (b), in fractions of the map's width
 MAP_WIDTH = 1.0  # width of one map [in]: the column less the y labels, tick labels and (b)'s colour bar
 FRAME = 0.75  # two-line title, x tick labels and x label above and below a map [in]
 MAX_WIDTH = 2.5  # line width of the largest normal force [pt]
-PHI_MIN = 0.3  # streamlines only inside the packing (mean packing fraction above this)
+PHI_MIN = 0.3  # stress trajectories only inside the packing (mean packing fraction above this)
+LINE_SPACING = 0.6  # distance between stress trajectories [d]
 
 
 def draw_chains(ax, chains):
@@ -32,15 +34,17 @@ def draw_chains(ax, chains):
 
 
 def draw_pressure(ax, mean):
-    """<Pi>(y, z) in linear colour levels and streamlines of the oriented most compressive axis."""
+    """<Pi>(y, z) in linear colour levels and the trajectories of the most compressive axis, traced on
+    the headless axis (analysis.trajectories: no seam where an orientation of the field would flip)."""
     mesh = ax.pcolormesh(mean.y, mean.z, mean.Pi, cmap="viridis", shading="nearest", rasterized=True)
     bar = ax.inset_axes([1.04, 0.0, BAR_WIDTH, 1.0])  # in axes fractions: the bar is the map's height
     ax.figure.colorbar(mesh, cax=bar,
                        label=style.axis_text("$\\langle\\Pi\\rangle$", style.unit_of(mean.Pi, units.STRESS)))
     norm = np.hypot(mean.u_y, mean.u_z).values
     norm[(norm == 0) | (mean.phi.values < PHI_MIN)] = np.nan
-    ax.streamplot(mean.y.values, mean.z.values, mean.u_y.values / norm, mean.u_z.values / norm, color="k",
-                  linewidth=0.5, density=1.2, arrowstyle="-", broken_streamlines=False)
+    lines = trajectories.stress_trajectories(mean.y.values, mean.z.values, mean.u_y.values / norm,
+                                             mean.u_z.values / norm, spacing=LINE_SPACING)
+    ax.add_collection(LineCollection(lines, colors="k", linewidths=0.5))
     ax.set_aspect("equal")
     # two short lines: one line ran wider than the map, into the panel letter
     ax.set_title(f"$P_{{DEM}}$ = {float(mean.P_DEM):g}\n{int(mean.n_rest)} states", loc="right")
