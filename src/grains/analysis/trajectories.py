@@ -21,21 +21,19 @@ def heading(point, previous, y, z, u, v) -> np.ndarray | None:
     j, i = int(np.floor(fy)), int(np.floor(fz))
     if not (0 <= j < y.size - 1 and 0 <= i < z.size - 1):
         return None
-    ty, tz = fy - j, fz - i
-    total = np.zeros(2)
-    for di, dj, weight in ((0, 0, (1 - tz) * (1 - ty)), (0, 1, (1 - tz) * ty),
-                           (1, 0, tz * (1 - ty)), (1, 1, tz * ty)):
-        axis = np.array([u[i + di, j + dj], v[i + di, j + dj]])
-        if not np.all(np.isfinite(axis)):
-            return None
-        total += weight * (axis if axis @ previous >= 0 else -axis)
+    cu, cv = u[i:i + 2, j:j + 2], v[i:i + 2, j:j + 2]
+    if not (np.isfinite(cu).all() and np.isfinite(cv).all()):
+        return None
+    weight = np.outer([1 - (fz - i), fz - i], [1 - (fy - j), fy - j])
+    weight = np.where(cu * previous[0] + cv * previous[1] >= 0, weight, -weight)   # flipped to agree
+    total = np.array([(weight * cu).sum(), (weight * cv).sum()])
     length = np.hypot(*total)
     return total / length if length > 1e-12 else None
 
 
 def trace(seed, start, y, z, u, v, step: float, max_steps: int, claim) -> np.ndarray:
     """Points of one trajectory from ``seed`` along ``start`` (midpoint rule, steps of ``step`` [d]);
-    ``claim(point)`` is False where the line must end (another line is too close)."""
+    ``claim(point)`` is False where the line must end (off the field, or closing on itself)."""
     points, ahead = [np.asarray(seed, float)], np.asarray(start, float)
     for _ in range(max_steps):
         k1 = heading(points[-1], ahead, y, z, u, v)
