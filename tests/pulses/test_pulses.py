@@ -1,5 +1,6 @@
 """Pulse protocols (Sec. III): one pulse, series with the unjamming rule, and resume after a kill."""
 
+import json
 import shutil
 
 import numpy as np
@@ -61,7 +62,10 @@ def test_zero_amplitude_pulse_moves_nothing_and_a_strong_one_unjams(packing):
 @pytest.mark.slow
 def test_killed_series_resumes_bit_identical(packing, tmp_path):
     """Kill after pulse 2 of 3, rerun: same bits as an uninterrupted run (no tolerance: the engine is
-    deterministic and a reloaded state continues bit-identically); the checkpoint is removed."""
+    deterministic and a reloaded state continues bit-identically); the checkpoint is removed. The resumed
+    job keeps its history: its log holds the first attempt's pulse lines, marked, before its own, and its
+    cost is the whole series' (the same integer step counts as the uninterrupted run's, every pulse once,
+    attempts [2, 1])."""
     P = [3.0, 1.0, 3.0]
     ref = pulse_series(packing, DEM, PULSES, P, threads=1)
 
@@ -70,7 +74,7 @@ def test_killed_series_resumes_bit_identical(packing, tmp_path):
             raise Interrupt
 
     ck = tmp_path / "ck"
-    with pytest.raises(Interrupt):
+    with pytest.raises(Interrupt), io.logging_to(tmp_path / "job.log"):
         pulse_series(packing, DEM, PULSES, P, threads=1, checkpoint_dir=ck, after_pulse=kill)
     assert (ck / checkpoint.CHECKPOINT).exists()
     # one file per pulse record, the restart state without them: a pulse's I/O does not grow with the series
@@ -81,8 +85,21 @@ def test_killed_series_resumes_bit_identical(packing, tmp_path):
     with pytest.raises(ConfigError, match="other amplitudes"):   # the first two pulses were at 3 and 1
         pulse_series(packing, DEM, PULSES, [3.0, 2.0, 3.0], threads=1, checkpoint_dir=ck)
     done = []
-    resumed = pulse_series(packing, DEM, PULSES, P, threads=1, checkpoint_dir=ck, after_pulse=done.append)
+    with io.logging_to(tmp_path / "job.log"):   # as Snakemake does, the rerun starts a fresh log
+        resumed = pulse_series(packing, DEM, PULSES, P, threads=1, checkpoint_dir=ck, after_pulse=done.append)
     assert done == [3]  # only the last pulse ran again
+    log = (tmp_path / "job.log").read_text().splitlines()
+    first = [i for i, line in enumerate(log) if "attempt 1 | " in line]
+    assert any("attempt 1 | " in line and "pulse 2 of 3" in line for line in log)
+    assert any("attempt 1 | " in line and "attempt 1 stopped: Interrupt" in line for line in log)
+    assert any("attempt 2 | " in line and "other amplitudes" in line for line in log)   # the refused try
+    own = [i for i, line in enumerate(log) if "attempt" not in line and "pulse 3 of 3" in line]
+    assert first and own and max(first) < own[0]
+    assert any("attempt 3 of this job started" in line for line in log)
+    cost, cost_ref = (json.loads(ds.attrs["cost"]) for ds in (resumed[0], ref[0]))
+    assert cost["attempts"] == [2, 1] and cost["pulses_run"] == cost_ref["pulses_run"] == 3
+    for key in ("grain_steps", "steps", "rebuilds", "skipped_steps"):
+        assert cost[key] == cost_ref[key], key
     for a, b in zip(ref, resumed):
         a.attrs.pop("cost", None), b.attrs.pop("cost", None)  # wall and CPU seconds differ by nature
         xr.testing.assert_identical(a, b)

@@ -19,15 +19,17 @@ from grains.pulses import checkpoint
 from grains.pulses.protocol import PulseProtocol, run_pulse
 
 LOG = logging.getLogger("grains")
+COST_KEYS = ("grain_steps", "steps", "rebuilds", "wall_s", "cpu_s", "skipped_steps")
 
 
 def pulse_series(packing: xr.Dataset, dem: dict, pulses: dict, P_DEM, threads: int = 1,
                  checkpoint_dir=None, after_pulse=None) -> tuple[xr.Dataset, xr.Dataset, xr.Dataset]:
     """Pulses of amplitudes P_DEM (one per pulse) from a packing at rest.
 
-    Returns (summary, rest, last): per-pulse scalars (V, unjammed, ...), with the cost of the pulses
-    run by this call (grain-steps, steps, rebuilds, wall and CPU seconds, and skipped_steps: the steps
-    not integrated at rest under the force) in ``summary.attrs["cost"]``;
+    Returns (summary, rest, last): per-pulse scalars (V, unjammed, ...), with the cost of every pulse of
+    the series, resumed or not (grain-steps, steps, rebuilds, wall and CPU seconds, and skipped_steps:
+    the steps not integrated at rest under the force; pulses_run, and attempts: the pulses completed by each
+    attempt that completed any, one entry for a series never stopped) in ``summary.attrs["cost"]``;
     per-pulse rest states (grains.analysis.rest_records); the full restart state after the last pulse.
     ``checkpoint_dir``: where the resumable checkpoint lives (created, resumed from, removed at the end).
     ``after_pulse(k)`` is called after pulse k is checkpointed (tests use it to interrupt a run).
@@ -37,31 +39,31 @@ def pulse_series(packing: xr.Dataset, dem: dict, pulses: dict, P_DEM, threads: i
     P_DEM = np.asarray(P_DEM, float)
     n = P_DEM.size
     start = GrainState.from_dataset(packing)
-    state, records = checkpoint.resume(checkpoint_dir, P_DEM, start)
     V_tot = float(np.sum(units.grain_volume(start.radius)))
-    wall0, done0 = time.perf_counter(), len(records)
-    cost = {"grain_steps": 0, "steps": 0, "rebuilds": 0, "wall_s": 0.0, "cpu_s": 0.0}
-    skipped_steps = 0
-    for k in range(len(records), n):
-        sim = Simulation(params, state, threads=threads)
-        out = run_pulse(sim, P_DEM[k], proto)
-        state = sim.state()
-        cost = {key: cost[key] + sim.cost[key] for key in cost}
-        skipped_steps += out["skipped_steps"]
-        records.append(rest_records.record(out, sim.t, state, params))
-        checkpoint.save(checkpoint_dir, state, rest_records.records_dataset(records[-1:], P_DEM[k:], V_tot), k + 1)
-        wall = time.perf_counter() - wall0
-        eta = wall / (k + 1 - done0) * (n - k - 1)
-        LOG.info("pulse %d of %d: P_DEM = %g, V/V_tot = %.3g, unjammed %s (%d grains moved > d), at rest %.2f "
-                 "after switch-off, %.2f of the force-on phase skipped at rest; t = %.2f; wall %.0f s, "
-                 "ETA %.0f s; %.3g grain-steps/s", k + 1, n, P_DEM[k], out["V"] / V_tot, out["unjammed"],
-                 out["n_moved"], out["off_time"], out["skipped_time"], sim.t, wall, eta,
-                 sim.cost_summary()["grain_steps_per_s"])
-        if after_pulse is not None:
-            after_pulse(k + 1)
+    with checkpoint.attempt_log(checkpoint_dir):
+        state, records, before, attempts = checkpoint.resume(checkpoint_dir, P_DEM, start)
+        wall0, done0 = time.perf_counter(), len(records)
+        cost = {key: before.get(key, 0) for key in COST_KEYS}
+        for k in range(len(records), n):
+            sim = Simulation(params, state, threads=threads)
+            out = run_pulse(sim, P_DEM[k], proto)
+            state = sim.state()
+            cost = {key: cost[key] + (out if key == "skipped_steps" else sim.cost)[key] for key in COST_KEYS}
+            records.append(rest_records.record(out, sim.t, state, params))
+            checkpoint.save(checkpoint_dir, state, rest_records.records_dataset(records[-1:], P_DEM[k:], V_tot),
+                            k + 1, cost, attempts + [k + 1 - done0])
+            wall = time.perf_counter() - wall0
+            eta = wall / (k + 1 - done0) * (n - k - 1)
+            LOG.info("pulse %d of %d: P_DEM = %g, V/V_tot = %.3g, unjammed %s (%d grains moved > d), at rest %.2f "
+                     "after switch-off, %.2f of the force-on phase skipped at rest; t = %.2f; wall %.0f s, "
+                     "ETA %.0f s; %.3g grain-steps/s", k + 1, n, P_DEM[k], out["V"] / V_tot, out["unjammed"],
+                     out["n_moved"], out["off_time"], out["skipped_time"], sim.t, wall, eta,
+                     sim.cost_summary()["grain_steps_per_s"])
+            if after_pulse is not None:
+                after_pulse(k + 1)
     summary, rest = rest_records.split(rest_records.records_dataset(records, P_DEM, V_tot))
-    summary.attrs["cost"] = io.canonical_json({**cost, "skipped_steps": skipped_steps,
-                                               "pulses_run": n - done0, "threads": threads})
+    summary.attrs["cost"] = io.canonical_json({**cost, "pulses_run": n, "attempts": attempts + [n - done0],
+                                               "threads": threads})
     rest["x_initial"] = (("grain", "component"), start.x.copy(), reduced("grain centre before the first pulse",
                                                                          units.LENGTH))
     rest["radius"] = ("grain", start.radius, reduced("grain radius", units.LENGTH))
