@@ -8,8 +8,8 @@ layers them (another time step, say); the arm ``control`` is the chain's own set
 every grain centre moved by 1e-9 d in a random direction (seed 0), so that its discordance with the
 reference measures what rounding alone does to a pulse's outcome.
 
-Per arm against the reference, printed and saved (JSON, rewritten after every state, so a run stopped
-early keeps its states): phi_arm - phi_ref with Newcombe's paired 95 % interval and McNemar's exact p
+Per arm against the reference, printed and saved (JSON, rewritten after every state, with the chain's
+restart state beside it, so a run stopped early keeps its states and the same command resumes it): phi_arm - phi_ref with Newcombe's paired 95 % interval and McNemar's exact p
 (grains.analysis.paired), the discordance, the paired difference of V / V_tot (mean, 95 % t interval),
 the fraction of grains whose displacement over the pulse differs from the reference's by more than d/10
 (|x_arm - x_ref| of the rest states after the pulse; jammed and unjamming reference pulses apart), and the
@@ -86,8 +86,21 @@ def run(args) -> dict:
     out = {"head": head, "P_DEM": args.P_DEM, "V_tot": float(np.sum(units.grain_volume(state.radius))),
            "reference": [], "arms": {name: [] for name in arms}}
     rng = np.random.default_rng(0)
+    done = 0
+    restart = args.save.with_suffix(".state.nc") if args.save else None
+    if restart is not None and restart.exists():       # resume: the states the restart file has passed
+        saved = io.read(restart)
+        done = int(saved.attrs["states_done"])
+        old = json.loads(args.save.read_text())
+        out["reference"] = old["reference"][:done]
+        out["arms"] = {name: old["arms"][name][:done] for name in arms}
+        state = GrainState.from_dataset(saved)
+        rng = np.random.default_rng(0)
+        for _ in range(done):                             # the control's draws so far, replayed
+            nudged(state, rng)
+        print(f"resuming after {done} states from {restart}", flush=True)
     wall0 = time.perf_counter()
-    for k in range(args.states):
+    for k in range(done, args.states):
         ref, _, ref_after = pulse(*chain, state, args.P_DEM)
         out["reference"].append(ref)
         line = f"state {k}: reference unjammed {int(ref['unjammed'])} CPU {ref['cpu_s']:.1f} s"
@@ -98,13 +111,22 @@ def run(args) -> dict:
             out["arms"][name].append(row)
             line += f"; {name} {int(row['unjammed'])} (differs {row['differs']:.3f}, CPU {row['cpu_s']:.1f} s)"
         print(line + f"; wall {time.perf_counter() - wall0:.0f} s", flush=True)
+        state = ref_after
         if args.save:
             save(args.save, out)
-        state = ref_after
+            restart_state = state.to_dataset()
+            restart_state.attrs["states_done"] = k + 1
+            io.write(restart_state, restart)
     return out
 
 
-def summarize(out: dict) -> None:
+TABLE = ("| P_DEM | arm | states | phi ref. | phi arm | arm - ref. (95 % paired) | McNemar p | discordant | "
+         "V / V_ref - 1, mean [95 %] | grains differing > d/10, median (jammed / unjamming ref.) | CPU / ref. |\n"
+         "|---|---|---|---|---|---|---|---|---|---|---|")
+
+
+def summarize(out: dict) -> list[str]:
+    """Prints the comparison of every arm with the reference; returns its rows of :data:`TABLE`."""
     ref = out["reference"]
     n = min(len(ref), *(len(rows) for rows in out["arms"].values()))
     ref_unj = np.array([r["unjammed"] for r in ref[:n]], bool)
@@ -112,7 +134,7 @@ def summarize(out: dict) -> None:
     ref_cpu = np.median([r["cpu_s"] for r in ref[:n]])
     print(f"\n== P_DEM = {out['P_DEM']:g}: {n} rest states; reference phi = {ref_unj.mean():.3f} "
           f"({ref_unj.sum()}/{n}), median CPU {ref_cpu:.1f} s/pulse")
-    control = None
+    control, table = None, []
     for name, rows in out["arms"].items():
         rows = rows[:n]
         unj = np.array([r["unjammed"] for r in rows], bool)
@@ -132,12 +154,19 @@ def summarize(out: dict) -> None:
                       f"({mask.sum()}): median {np.median(differs[mask]):.4f}, mean {differs[mask].mean():.4f}, "
                       f"max {differs[mask].max():.4f}")
         print(f"   median CPU {cpu:.1f} s/pulse, {cpu / ref_cpu:.2f} x the reference's")
+        rel = dV.mean() / ref_V.mean(), t / ref_V.mean()
+        med = [f"{np.median(differs[m]):.4f}" if m.any() else "-" for m in (~ref_unj, ref_unj)]
+        table.append(f"| {out['P_DEM']:g} | {name} | {n} | {ref_unj.sum()}/{n} | {unj.sum()}/{n} | "
+                     f"{pd.difference:+.3f} [{pd.low:+.3f}, {pd.high:+.3f}] | {pd.p_value:.2g} | "
+                     f"{pd.b_only} + {pd.a_only} | {rel[0]:+.3f} [{rel[0] - rel[1]:+.3f}, {rel[0] + rel[1]:+.3f}] | "
+                     f"{med[0]} / {med[1]} | {cpu / ref_cpu:.2f} |")
         if name == CONTROL:
             control = pd
     if control is not None:
         for h in (0.1, 0.05):
             print(f"states for a +-{h:g} interval at the control's discordance {control.discordance:.3f}: "
                   f"{pairs_for_half_width(max(control.discordance, 1.0 / n), h)}")
+    return table
 
 
 def main():
@@ -152,14 +181,16 @@ def main():
     ap.add_argument("--report", nargs="+", type=Path, help="summarize earlier --save records")
     args = ap.parse_args()
     if args.report:
+        table = []
         for path in args.report:
             out = json.loads(path.read_text())
             print(out["head"])
-            summarize(out)
-        return
-    if not (args.chain and args.arm and args.packing and args.P_DEM):
-        ap.error("--chain, --arm, --packing and --P-DEM are required (or --report)")
-    summarize(run(args))
+            table += summarize(out)
+    else:
+        if not (args.chain and args.arm and args.packing and args.P_DEM):
+            ap.error("--chain, --arm, --packing and --P-DEM are required (or --report)")
+        table = summarize(run(args))
+    print("\n" + TABLE + "\n" + "\n".join(table))
 
 
 if __name__ == "__main__":
