@@ -88,8 +88,8 @@ def main():
         where = "not identified: the data drive it " + ("to 0" if name == "omega" else "to infinity")
         print(f"  {name} = {est:.3g} " + (f"({where})" if name in open_names else f"[{low:.3g}, {high:.3g}]"))
 
-    stats = io.read(f / "statistics" / "map_statistics.nc")
-    print("\n## Pressure maps (Fig. 7), x-averaged, spacing/width as stress.maps")
+    stats = io.read(f / "statistics" / "pressure_statistics.nc")
+    print("\n## Fig. 7: the per-grain pressure Pi_i = tr sigma_i, by regime")
     for r in stats.regime.values:
         s = stats.sel(regime=r)
         print(f"  {r} ({str(s.case.values)}):" + "; ".join(
@@ -117,7 +117,7 @@ def main():
                            zip(st.observable.values, st.AUC.values, st.AUC_se.values)))
     if "Pi_focal" in stats.get("observable", []):
         s = stats.sel(regime="intermittent")
-        print("  maps: " + ", ".join(f"{o} {a:.2f} +- {se:.2f}" for o, a, se in
+        print("  per-grain Pi: " + ", ".join(f"{o} {a:.2f} +- {se:.2f}" for o, a, se in
                                      zip(s.observable.values, s.AUC.values, s.AUC_se.values)))
     cost = {}
     for path in sorted((f / "pulses" / "series").rglob("*_summary.nc")):

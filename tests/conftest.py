@@ -38,6 +38,14 @@ def regime_maps():
 
 
 @pytest.fixture(scope="session")
+def regime_series():
+    """(rest, summary) files (tests.helpers.files_like) of three synthetic series, one per regime of Fig. 7:
+    unjamming probability 5 %, 50 %, 95 % at P_DEM = 9, 10, 11 (20 rest states, 400 grains)."""
+    cases = ((1, 0.05, 9.0), (2, 0.5, 10.0), (3, 0.95, 11.0))  # seed, P(unjam), P_DEM
+    return {regime: files_like(seed, p, P) for regime, (seed, p, P) in zip(series.REGIMES, cases)}
+
+
+@pytest.fixture(scope="session")
 def dem_like():
     """Pulse outcomes drawn from the two-state model (tests.helpers.FIT_TRUTH) in the layout of the
     series summaries: 6 series of 300 pulses (P_DEM 9-11.5) and two sweeps (two packings) of two cycles

@@ -26,8 +26,7 @@ from compliance_checker.cf.cf_1_11 import CF1_11Check
 from compliance_checker.runner import CheckSuite
 
 from grains import acoustics, io
-from grains.analysis import maps, resolution, series
-from grains.analysis.coarse_grain import Grid
+from grains.analysis import resolution, series
 from grains.analysis.force_field import force_field_stage
 from grains.dem.params import DEMParams
 from grains.dem.state import GrainState
@@ -59,7 +58,7 @@ ACCEPTED = (
              "CF 4.3 reads a coordinate in units of pressure as vertical, so the pulse stress sigma_p [MPa] "
              "counts as Z and the recommendation (a 'should') wants realization on its left; the order is "
              "the layout of the model's output, not an attribute"),
-    Accepted("statistics/map_statistics.nc", "§7.1", r"Dimension d?Pi_bin_bounds of boundary variable "
+    Accepted("statistics/pressure_statistics.nc", "§7.1", r"Dimension d?Pi_bin_bounds of boundary variable "
              r"\(for d?Pi_bin_centre\) must have at least 3 elements to form a simplex",
              "each regime has its own 1-D bins, stacked as (regime, bin): a cell is an interval of one "
              "quantity, 2 vertices (CF 7.1 asks a trailing dimension of the number of vertices, no more); "
@@ -186,35 +185,22 @@ def _state() -> GrainState:
     return s
 
 
-def _synthetic_maps(seed: int, p_unjam: float, P_DEM: float, n_pulse=8, n_grain=600):
-    """Rest states of grains scattered in a box under hydrostatic stress plus noise (as tests/analysis)."""
-    lower, upper = (-3.0, -5.0, 0.0), (3.0, 5.0, 12.0)
-    rng = np.random.default_rng(seed)
-    x = rng.uniform(lower, upper, (n_grain, 3))
-    radius = rng.normal(0.5, 0.05, n_grain)
-    unjammed = np.r_[-1, rng.random(n_pulse - 1) < p_unjam].astype(int)
-    stress = [(upper[2] - x[:, 2] + k * 0.1)[:, None, None] * np.eye(3) + rng.normal(0, 2.0, (n_grain, 3, 3))
-              for k in range(n_pulse)]
-    return maps.stress_maps(np.array([x] * n_pulse), radius, np.array(stress), unjammed, P_DEM,
-                            Grid(lower, upper, 0.5), width=1.0)
-
-
 def test_datasets_made_in_memory_pass_the_cf_checker(tmp_path, offline):
-    """A saved state, the dB force map, the model's phi, the stacked map statistics (bounds, flags,
+    """A saved state, the dB force map, the model's phi, the stacked pressure statistics (bounds, flags,
     string coordinates), the statistics against the width and the acoustics, written where the
     workflow writes them."""
     results = tmp_path / "results"
     rng = np.random.default_rng(0)
     phi = two_state.fluidized_fraction(np.linspace(0.3, 0.9, 5), 20, two_state.TwoStateParams(), rng, 3)
-    stacked = series.map_statistics_stage(
-        {r: _synthetic_maps(i, p, P) for i, (r, p, P) in enumerate(zip(series.REGIMES, (0.1, 0.5, 0.9),
-                                                                        (9.0, 10.0, 11.0)))}, {"bins": 10})
+    stacked = series.pressure_statistics_stage(
+        {r: files_like(i, p, P, n_pulse=8) for i, (r, p, P) in enumerate(zip(series.REGIMES, (0.1, 0.5, 0.9),
+                                                                              (9.0, 10.0, 11.0)))}, {"bins": 10})
     profiles, forces = acoustics.acoustic_fields_stage({"P_min": 1e4, "P_max": 1e7, "n_P": 4})
     datasets = {
         "packing/seed1.nc": (_state().to_dataset(), io.provenance({}, seed=1, title="packing")),
         "figures/data/force_field.nc": (force_field_stage(DEMParams().to_dict(), cell=0.5), None),
         "model/phi.nc": (phi, io.provenance({}, title="phi")),
-        "statistics/map_statistics.nc": (stacked, None),
+        "statistics/pressure_statistics.nc": (stacked, None),
         "stress/resolution/high/seed1.nc": (resolution.resolution_stage(*files_like(n_pulse=5), SYNTH_DEM,
                                                                          {"widths": [0.5, 1.0]}), None),
         "acoustics/profiles.nc": (profiles, None),

@@ -1,6 +1,6 @@
 """The builders of Figs. 6 and 7, one test each, on small synthetic datasets in the layout the workflow
 feeds them (force_chains.chains_dataset and maps.mean_map for Fig. 6; the stacked statistics of
-series.map_statistics_stage, one regime at a time, for Fig. 7; resolution.resolution_stage for
+series.pressure_statistics_stage, one regime at a time, for Fig. 7; resolution.resolution_stage for
 fig_resolution): the panels, their labels and titles, and the data on the axes."""
 
 import numpy as np
@@ -64,12 +64,12 @@ def test_fig6_draws_the_chains_and_the_mean_pressure_map(tmp_path, regime_maps):
     check_written(tmp_path, fig, "fig6")
 
 
-def test_fig7_draws_the_pdfs_the_correlations_and_the_increment_pdfs(tmp_path, regime_maps):
+def test_fig7_draws_the_pdfs_the_correlations_and_the_increment_pdfs(tmp_path, regime_series):
     """(a): the PDFs of Pi of the intermittent amplitude by outcome, counts in the legend; (b): C(n_p) of
     every pair, split by the pulse between the two maps (all finite); (c): 2 + 2 increment PDFs (jammed
     and fluidized all pairs, intermittent split by outcome) on a log axis, titled by P_DEM, empty bins
     left out; three panels lettered; the files are written."""
-    stacked = series.map_statistics_stage(regime_maps, {})
+    stacked = series.pressure_statistics_stage(regime_series, {})
     jammed, intermittent, fluidized = (series.regime_statistics(stacked, r) for r in series.REGIMES)
     fig = fig7_stats.build(jammed, intermittent, fluidized)
     ax_a, ax_b, ax_c = fig.axes

@@ -106,11 +106,13 @@ SECONDS_PER_GRAIN_STATE = 2.0e-4
 LIGHT_SECONDS = 12.3
 
 
-def series_analysis_job(config: dict) -> dict:
-    """resources of a job reading every rest state of one series (make_stress_maps, make_structure_auc)."""
-    grain_states = config["dem"]["grains"]["n"] * states_per_job(config, "series")
+def series_analysis_job(config: dict, n_series: int = 1) -> dict:
+    """resources of a job reading every rest state of ``n_series`` series (make_stress_maps,
+    make_structure_auc: 1; make_pressure_statistics: the 3 regimes of Fig. 7)."""
+    states = n_series * states_per_job(config, "series")
+    grain_states = config["dem"]["grains"]["n"] * states
     return {"runtime": START_MIN + math.ceil(SAFETY_TIME * SECONDS_PER_GRAIN_STATE * grain_states / 60.0),
-            "mem_mb": mem_mb(config["dem"]["grains"]["n"], states_per_job(config, "series"))}
+            "mem_mb": mem_mb(config["dem"]["grains"]["n"], states)}
 
 
 # Measured: coarse_grain.field took 0.98 s for 7,500 grains on 640,000 cells (0.25 d in a 10 x 20 x 50 d box)

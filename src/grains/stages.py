@@ -119,6 +119,10 @@ def _setting(config, o):
     return {"setting": knobs.setting_config(config, o["setting"]), "label": knobs.label(config, o["setting"])}
 
 
+# the rest states and summaries of the series of the three regimes of Fig. 7 (grains.analysis.series.REGIMES)
+PRESSURE_INPUTS = tuple(f"{regime}_{kind}" for regime in ("jammed", "intermittent", "fluidized")
+                        for kind in ("rest", "summary"))
+
 STAGES = {s.name: s for s in (
     Stage("packing", "rain and settle one packing (Sec. II.D)", (), ("packing",), "grains.stages:_packing",
           lambda c, o: {"dem": c["dem"], "packing": _without(c["packing"], "seeds")}, ("seed",), dem=True),
@@ -155,11 +159,11 @@ STAGES = {s.name: s for s in (
           "grains.stages:_phi"),
     Stage("hysteresis", "the sweeps' measured cycle, pooled over packings (Fig. 5)", ("sweeps+",), ("hysteresis",),
           "grains.stages:_hysteresis"),
-    Stage("stress-maps", "x-averaged pressure maps of every rest state of a series (Figs. 6(b), 7)",
+    Stage("stress-maps", "x-averaged pressure maps of every rest state of a series (Fig. 6(b))",
           ("rest", "summary"), ("maps",), "grains.stages:_stress_maps",
           lambda c, o: {"dem": c["dem"], "maps": c["stress"]["maps"]}),
-    Stage("map-statistics", "PDFs, correlations and increments of the maps by regime (Fig. 7)",
-          ("jammed", "intermittent", "fluidized"), ("statistics",), "grains.stages:_map_statistics",
+    Stage("pressure-statistics", "PDFs, correlations and increments of the per-grain pressure by regime (Fig. 7)",
+          PRESSURE_INPUTS, ("statistics",), "grains.stages:_pressure_statistics",
           lambda c, o: {"statistics": c["stress"]["statistics"], "regimes": c["stress"]["regimes"]}),
     Stage("structure-auc", "how well rest-state observables predict the next pulse's outcome (Sec. IV.A)",
           ("rest", "summary"), ("structure",), "grains.stages:_structure",
@@ -471,11 +475,12 @@ def _stress_maps(inp, p, o):
                                     inputs.read(inp["summary"], "summary", p["dem"]), p["dem"], p["maps"])
 
 
-def _map_statistics(inp, p, o):
+def _pressure_statistics(inp, p, o):
     from grains.analysis import series
 
-    maps = {regime: inputs.read(inp[regime], "maps") for regime in series.REGIMES}
-    return series.map_statistics_stage(maps, p["statistics"], p["regimes"])
+    files = {regime: (inputs.read(inp[f"{regime}_rest"], "rest"), inputs.read(inp[f"{regime}_summary"], "summary"))
+             for regime in series.REGIMES}
+    return series.pressure_statistics_stage(files, p["statistics"], p["regimes"])
 
 
 def _structure(inp, p, o):

@@ -31,27 +31,32 @@ def test_maps_integrate_to_the_grain_moments_and_round_trip(series_maps, tmp_pat
     xr.testing.assert_identical(back, series_maps)
 
 
-def test_map_statistics_split_by_the_pulse_between_states(series_maps):
-    """The synthetic grain stresses shift by +-0.5 I after a jammed (unjamming) pulse, so Pi shifts by
-    +-1.5 phi(r): the increment means per outcome recover it (+- 0.05, five times the noise of the
-    redrawn grains over 39 pairs), unjamming pairs decorrelate more (C lower), PDFs integrate to 1
-    (rounding), AUCs lie in [0, 1]."""
-    st = M.map_statistics(series_maps)
+def test_grain_statistics_split_by_the_pulse_between_states():
+    """The synthetic grain stresses shift by +-0.5 I after a jammed (unjamming) pulse, so every Pi_i shifts
+    by +-1.5: the increment means per outcome recover it (+- 0.05, four times the noise of the redrawn
+    grains), unjamming pairs decorrelate more (C lower), PDFs integrate to 1 (rounding), AUCs lie in
+    [0, 1], the points are the grains, and every variable has units and a long_name."""
+    x, radius, stress, unjammed, P_DEM = synthetic_series()
+    st = M.grain_statistics(x[1:], stress[1:], unjammed[1:], P_DEM, n_p=np.arange(1, x.shape[0]))
     io.check_attributes(st)
-    phi = series_maps.phi.isel(pulse=0).values
-    shift = 1.5 * phi[phi >= 0.3].mean()                           # the default phi_min
     mean = st.dPi_mean.to_series()
-    assert mean["jammed"] == pytest.approx(shift, abs=0.05)
-    assert mean["unjammed"] == pytest.approx(-shift, abs=0.05)
+    assert mean["jammed"] == pytest.approx(1.5, abs=0.05)
+    assert mean["unjammed"] == pytest.approx(-1.5, abs=0.05)
     assert st.C_mean.sel(outcome="unjammed") < st.C_mean.sel(outcome="jammed")
-    between = series_maps.unjammed.values[1:]
+    between = unjammed[2:]
     assert np.array_equal(st.unjammed_between.values, between)
-    assert int(st.n_pairs.sel(outcome="unjammed")) == between.sum()
+    assert int(st.n_pairs.sel(outcome="unjammed")) == between.sum() and int(st.n_points) == radius.size
     for name in ("Pi", "dPi"):
         width = np.diff(st[f"{name}_bin_bounds"].values, axis=1)[:, 0]
         assert np.allclose((st[f"{name}_pdf"] * width).sum(f"{name}_bin"), 1.0, atol=1e-12)
     assert set(st.tail_selected.values) <= {"exponential", "power_law", "gaussian", ""}
     assert np.all((st.AUC >= 0) & (st.AUC <= 1))
+
+
+def test_grain_pressure_is_the_trace_in_both_layouts():
+    """Pi_i = tr sigma_i from the 3 x 3 tensor and from its six Voigt components, the same to rounding."""
+    s = np.random.default_rng(1).normal(size=(5, 7, 3, 3))
+    np.testing.assert_allclose(M.grain_pressure(M.voigt(s)), np.trace(s, axis1=-2, axis2=-1), rtol=0, atol=1e-14)
 
 
 def test_mean_map_has_unit_in_plane_directions_for_a_vertical_load(series_maps):
@@ -71,7 +76,8 @@ def test_voigt_round_trip():
 
 def test_identical_rest_states_show_no_signature(settled):
     """The same packing repeated as every rest state: each observable takes one value, so AUC = 0.5 exactly
-    (all ties) whatever the outcomes; force PDFs integrate to 1; the maps agree with grain_stress input."""
+    (all ties) whatever the outcomes; force PDFs integrate to 1; the per-grain pressure of identical states
+    correlates exactly (C = 1) and does not change (sd(dPi) = 0)."""
     state = settled.state()
     box = settled.params.box
     unjammed = np.array([-1, 1, 0, 1, 0, 0])
@@ -81,6 +87,6 @@ def test_identical_rest_states_show_no_signature(settled):
     width = np.diff(st.f_bin_bounds.values, axis=1)[:, 0]
     assert np.allclose((st.f_pdf * width).sum("f_bin"), 1.0, atol=1e-12)
     sigma = grain_stress(state, box.lower, box.upper)
-    maps = M.stress_maps(np.array([state.x] * 2), state.radius, np.array([sigma] * 2), unjammed[:2], 10.0,
-                         Grid(box.lower, box.upper, 0.5))
-    assert float(M.map_statistics(maps).C.values[0]) == pytest.approx(1.0, abs=1e-12)
+    same = M.grain_statistics(np.array([state.x] * 3), np.array([sigma] * 3), unjammed[:3], 10.0)
+    np.testing.assert_allclose(same.C.values, 1.0, rtol=0, atol=1e-12)
+    assert np.all(same.dPi_sd.sel(outcome=["jammed", "unjammed"]).values == 0.0)

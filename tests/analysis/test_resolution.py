@@ -8,6 +8,7 @@ import pytest
 
 from grains.analysis import maps, resolution, series
 from grains.analysis.coarse_grain import Grid
+from grains.analysis.correlation import successive_correlation
 from grains.analysis.increments import moments
 from grains.units import grain_volume
 from tests.helpers import LOWER, SYNTH_DEM, UPPER, files_like, synthetic_series
@@ -57,7 +58,7 @@ def test_scaling_a_state_leaves_C_and_scales_the_increments(definition):
     grid = Grid(LOWER, UPPER, resolution.cell_spacing(w, resolution.DEFAULTS["spacing"]))
     volume = grain_volume(radius)
     inside = None if definition == "grain" else resolution.region(definition, x, volume, grid, 1.0, 0.3)
-    Pi = next(resolution.pressures(definition, x, resolution.grain_pressure(stress), volume, grid, w, inside))
+    Pi = next(resolution.pressures(definition, x, maps.grain_pressure(stress), volume, grid, w, inside))
     mean, sd = moments(Pi)
     np.testing.assert_allclose(out.C, 1.0, rtol=RTOL)
     np.testing.assert_allclose([out.dPi_mean, out.dPi_sd], [(lam - 1) * mean, (lam - 1) * sd], rtol=1e-10)
@@ -70,7 +71,7 @@ def test_per_grain_increments_of_known_shifts_pool_by_outcome():
     x, radius, stress, _ = _series(n_pulse=6, n_grain=400)
     unjammed = np.array([-1, 0, 1, 1, 0, 0])
     shifts = np.array([0.0, 0.5, -0.5, -0.5, 0.5, 0.5])[1:, None] + rng.normal(0, 0.3, (5, 400))
-    Pi0 = resolution.grain_pressure(stress[0])
+    Pi0 = maps.grain_pressure(stress[0])
     Pi = Pi0 + np.concatenate([np.zeros((1, 400)), np.cumsum(shifts, axis=0)])
     diagonal = np.zeros(stress.shape)
     diagonal[..., 0, 0] = Pi                                     # tr = Pi: only xx carries it
@@ -101,7 +102,7 @@ def test_field_averaged_over_x_is_the_x_averaged_map_and_agrees_with_it_at_large
     narrow_lo, narrow_hi = (-0.5, LOWER[1], LOWER[2]), (0.5, UPPER[1], UPPER[2])
     x = x.copy()
     x[..., 0] = np.clip(x[..., 0] / 6.0, -0.45, 0.45)
-    grid, volume, Pi = Grid(narrow_lo, narrow_hi, 0.5), grain_volume(radius), resolution.grain_pressure(stress)
+    grid, volume, Pi = Grid(narrow_lo, narrow_hi, 0.5), grain_volume(radius), maps.grain_pressure(stress)
     every = {"field": np.ones([grid.cells(a) for a in range(3)], bool),
              "x_averaged": np.ones((grid.cells(2), grid.cells(1)), bool)}
     fields = [resolution.pressures(d, x, Pi, volume, grid, 1.0, every[d]) for d in ("field", "x_averaged")]
@@ -131,18 +132,24 @@ def test_independent_random_grain_pressures_give_C_zero_and_sd_root_two():
     assert float(out.Pi_mean) == pytest.approx(mu, abs=4 * s / np.sqrt(n * n_pulse))
 
 
-def test_x_averaged_at_the_maps_width_gives_the_fig7_statistics():
-    """The stage on rest files: its x_averaged row at w = stress.maps.width, h = stress.maps.spacing gives the
-    C(n_p), <C>, sd(C) and dPi moments of maps.map_statistics on series.stress_maps_stage's maps (same
-    cells: phi >= phi_min in every state), to rounding; every variable has units and a long_name."""
+def test_the_grain_row_is_fig7_and_the_x_averaged_row_is_the_maps():
+    """The stage on rest files: its grain row gives the C(n_p), <C>, sd(C) and dPi moments of Fig. 7's
+    statistics (maps.grain_statistics), and its x_averaged row at w = stress.maps.width, h =
+    stress.maps.spacing the C(n_p) of series.stress_maps_stage's maps over their cells with phi >= phi_min
+    in every state, to rounding; every variable has units and a long_name."""
     rest, summary = files_like(n_pulse=8)
     out = resolution.resolution_stage(rest, summary, SYNTH_DEM, {"widths": [0.5, 1.0]})
-    stats = maps.map_statistics(series.stress_maps_stage(rest, summary, SYNTH_DEM, {}))
-    mine = out.sel(definition="x_averaged", width=1.0)
-    np.testing.assert_allclose(mine.C.values, stats.C.values, rtol=RTOL)
+    stats = maps.grain_statistics(rest.x_rest.values, rest.stress.values, summary.unjammed.values, 10.0)
+    grain = out.sel(definition="grain", width=1.0)
+    np.testing.assert_allclose(grain.C.values, stats.C.values, rtol=RTOL)
     for name in ("C_mean", "C_sd", "dPi_mean", "dPi_sd"):
-        np.testing.assert_allclose(mine[name].values, stats[name].sel(outcome=mine.outcome).values, rtol=1e-9)
-    assert int(mine.n_points) == int(stats.n_cells)
+        np.testing.assert_allclose(grain[name].values, stats[name].sel(outcome=grain.outcome).values, rtol=1e-9)
+    assert int(grain.n_points) == int(stats.n_points)
+    stage_maps = series.stress_maps_stage(rest, summary, SYNTH_DEM, {})
+    inside = (stage_maps.phi.min("pulse") >= 0.3).values
+    mine = out.sel(definition="x_averaged", width=1.0)
+    np.testing.assert_allclose(mine.C.values, successive_correlation(stage_maps.Pi.values, inside), rtol=RTOL)
+    assert int(mine.n_points) == int(inside.sum())
     for name, var in out.variables.items():
         assert "units" in var.attrs and "long_name" in var.attrs, name
     assert out.attrs["title"].startswith("C and dPi") and "grains_source_hash" in out.attrs

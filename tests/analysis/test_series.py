@@ -39,28 +39,31 @@ def test_maps_stage_refuses_a_sweep_and_misaligned_files():
         series.stress_maps_stage(rest, summary.isel(pulse=slice(0, 3)), SYNTH_DEM, {})
 
 
-def test_statistics_stage_stacks_the_three_regimes_and_gives_each_back(regime_maps, tmp_path):
-    """Each regime of the stacked dataset, after a netCDF round trip, equals maps.map_statistics of its
-    maps (values exactly; NaN where the library gives NaN, e.g. an AUC with one outcome missing)."""
-    stats = series.map_statistics_stage(regime_maps, {"bins": 30},
-                                        {"jammed": "a", "intermittent": "b", "fluidized": "c"})
+def test_statistics_stage_stacks_the_three_regimes_and_gives_each_back(regime_series, tmp_path):
+    """Each regime of the stacked dataset, after a netCDF round trip, equals maps.grain_statistics of its
+    rest states (values exactly; NaN where the library gives NaN, e.g. an AUC with one outcome missing)."""
+    stats = series.pressure_statistics_stage(regime_series, {"bins": 30},
+                                             {"jammed": "a", "intermittent": "b", "fluidized": "c"})
     assert stats.case.values.tolist() == ["a", "b", "c"]
+    io.check_attributes(stats)
     back = io.read(io.write(stats, tmp_path / "stats.nc"))
     for regime in series.REGIMES:
         got = series.regime_statistics(back, regime)
-        ref = maps.map_statistics(regime_maps[regime], bins=30)
+        rest, summary = regime_series[regime]
+        ref = maps.grain_statistics(rest.x_rest.values, rest.stress.values, summary.unjammed.values,
+                                    float(summary.P_DEM[0]), n_p=rest.pulse.values, bins=30)
         for name in ref.data_vars:
             np.testing.assert_array_equal(got[name].values, ref[name].values, err_msg=name)
         np.testing.assert_array_equal(got.Pi_bin.values, ref.Pi_bin.values)
         assert float(got.P_DEM) == float(ref.P_DEM)
 
 
-def test_statistics_stage_needs_all_regimes_with_common_pulses(regime_maps):
+def test_statistics_stage_needs_all_regimes_with_common_pulses(regime_series):
     with pytest.raises(ValueError, match="missing"):
-        series.map_statistics_stage({"jammed": regime_maps["jammed"]}, {})
-    short = {**regime_maps, "fluidized": regime_maps["fluidized"].isel(pulse=slice(0, 10))}
+        series.pressure_statistics_stage({"jammed": regime_series["jammed"]}, {})
+    short = {**regime_series, "fluidized": tuple(ds.isel(pulse=slice(0, 10)) for ds in regime_series["fluidized"])}
     with pytest.raises(ValueError, match="n_pulses"):
-        series.map_statistics_stage(short, {})
+        series.pressure_statistics_stage(short, {})
 
 
 @pytest.fixture(scope="module")

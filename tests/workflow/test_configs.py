@@ -31,15 +31,15 @@ LISTS = ("--configfile", "--configfiles", "--default-resources")
 # What each shipped config plans (jobs per rule), beside what its own file names.
 EXPECTED = {
     "config/config.yaml": {"make_packing": 2, "run_single_pulse": 3, "run_pulse_series": 5,
-                           "run_amplitude_sweep": 1, "make_stress_maps": 3, "make_hysteresis": 1,
+                           "run_amplitude_sweep": 1, "make_stress_maps": 1, "make_hysteresis": 1,
                            "run_scan_chain": 8, "scan_bracket": 1},
     "config/small.yaml": {"make_packing": 3, "run_single_pulse": 3, "run_pulse_series": 8,
-                          "run_amplitude_sweep": 3, "make_stress_maps": 3, "make_hysteresis": 1},
+                          "run_amplitude_sweep": 3, "make_stress_maps": 1, "make_hysteresis": 1},
     "config/paper.yaml": {"make_packing": 2, "run_single_pulse": 3, "run_pulse_series": 5,
-                          "run_amplitude_sweep": 1, "make_stress_maps": 3, "make_hysteresis": 1,
+                          "run_amplitude_sweep": 1, "make_stress_maps": 1, "make_hysteresis": 1,
                           "run_scan_chain": 8, "scan_bracket": 1},
     "tests/tiny/config/config.yaml": {"make_packing": 1, "run_single_pulse": 2, "run_pulse_series": 2,
-                                      "run_amplitude_sweep": 1, "make_stress_maps": 2, "make_hysteresis": 1,
+                                      "run_amplitude_sweep": 1, "make_stress_maps": 1, "make_hysteresis": 1,
                                       "run_scan_chain": 3, "scan_bracket": 1},
 }
 PLANNED = {
@@ -184,7 +184,7 @@ def test_override_example_dry_run(repo):
     assert names(text) == {"series": {"P125", "P1275", "P150"}, "single": {"P60", "P1275", "P150"},
                            "packing": {"1", "2", "3"}, "sweep": {"2"}}
     assert (jobs["run_pulse_series"], jobs["make_packing"], jobs["run_amplitude_sweep"], jobs["make_stress_maps"]) \
-        == (3, 3, 1, 3)
+        == (3, 3, 1, 1)
 
 
 @pytest.mark.slow

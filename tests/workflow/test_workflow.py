@@ -53,7 +53,7 @@ def test_tiny_run_publishes_its_figures_and_data_with_their_provenance(tiny):
     assert {f"figure:{name}" for name in FIGURES} <= set(codes)
     for name in FIGURES:
         assert (folder / "figures" / f"{name}.png").read_bytes() == (tiny / "results" / "figures" / f"{name}.png").read_bytes()
-    assert (folder / "statistics" / "map_statistics.nc").is_file() and not (folder / "packing").exists()
+    assert (folder / "statistics" / "pressure_statistics.nc").is_file() and not (folder / "packing").exists()
 
 
 def test_unchanged_rerun_does_nothing(tiny):
@@ -104,7 +104,7 @@ def test_another_packing_seed_runs_only_its_packing_its_sweep_and_what_pools_the
     ("pulses/protocol.py", {"run_single_pulse": 2, "run_pulse_series": 2, "run_amplitude_sweep": 1, "make_phi": 1,
                           "make_hysteresis": 1,
                           "plot_fig3_unjamming": 1, "plot_fig4_intermittency": 1, "plot_fig5_hysteresis": 1,
-                          "make_stress_maps": 2, "make_map_statistics": 1, "make_mean_map": 1,
+                          "make_stress_maps": 1, "make_pressure_statistics": 1, "make_mean_map": 1,
                           "make_force_chains": 1, "make_structure_auc": 1, "plot_fig6_chains": 1,
                           "plot_fig7_stats": 1, "make_resolution": 1, "plot_fig_resolution": 1,
                           "fit_model_to_dem": 1, "plot_fig_model_fit": 1,

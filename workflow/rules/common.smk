@@ -46,8 +46,8 @@ def movie_job(key):
     return grains_resources.movie_job(config)[key]
 
 
-def series_analysis_job():
-    return grains_resources.series_analysis_job(config)
+def series_analysis_job(n_series=1):
+    return grains_resources.series_analysis_job(config, n_series)
 
 
 def resolution_job():
@@ -139,6 +139,15 @@ def regime_case(regime):
 
 def series_file(regime, kind):
     return f"results/pulses/series/{regime_case(regime)}/seed{seed()}_{kind}.nc"
+
+
+def regime_series(kinds=("rest", "summary")):
+    """{regime_kind: series file} of the three regimes of Fig. 7, the inputs of make_pressure_statistics."""
+    return {
+        f"{regime}_{kind}": series_file(regime, kind)
+        for regime in ("jammed", "intermittent", "fluidized")
+        for kind in kinds
+    }
 
 
 def regime_maps(regime):

@@ -20,7 +20,7 @@ FIGURE_INPUTS = {
         "chains": "results/stress/chains.nc",
         "mean": "results/stress/mean_map.nc",
     },
-    "fig7_stats": {"statistics": "results/statistics/map_statistics.nc"},
+    "fig7_stats": {"statistics": "results/statistics/pressure_statistics.nc"},
     "fig_resolution": {"resolution": regime_resolution("intermittent")},
     "fig8_model": {
         "sequence": "results/model/sequence.nc",

@@ -1,12 +1,13 @@
-# Stage 3: the rest states of the pulse series -> pressure maps, their statistics, force chains and
-# structural AUCs (Sec. IV.A, Figs. 6 and 7), and C(n_p), dPi against the definition of Pi and the
-# coarse-graining width (fig_resolution, the intermittent series). The series cases of the jammed,
+# Stage 3: the rest states of the pulse series -> the per-grain pressure statistics (Fig. 7), the
+# fluidized series' pressure maps (Fig. 6(b)), force chains and structural AUCs (Sec. IV.A), and
+# C(n_p), dPi against the definition of Pi and the coarse-graining width (fig_resolution, the
+# intermittent series). The series cases of the jammed,
 # intermittent and fluidized regimes are named in config["stress"]["regimes"]; Fig. 6 shows the
 # fluidized one.
 
 
 rule make_stress_maps:
-    """x-averaged pressure maps of every rest state of one series (Figs. 6(b), 7)."""
+    """x-averaged pressure maps of every rest state of one series (Fig. 6(b))."""
     input:
         rest="results/pulses/series/{case}/seed{seed}_rest.nc",
         summary="results/pulses/series/{case}/seed{seed}_summary.nc",
@@ -51,26 +52,24 @@ rule make_resolution:
         "../scripts/stage.py"
 
 
-rule make_map_statistics:
-    """PDFs of Pi, correlations C(n_p) and increments dPi of the three regimes' maps (Fig. 7)."""
+rule make_pressure_statistics:
+    """PDFs of the per-grain pressure Pi, correlations C(n_p) and increments dPi of the three regimes (Fig. 7)."""
     input:
-        jammed=regime_maps("jammed"),
-        intermittent=regime_maps("intermittent"),
-        fluidized=regime_maps("fluidized"),
+        **regime_series(),
     output:
-        "results/statistics/map_statistics.nc",
+        "results/statistics/pressure_statistics.nc",
     log:
-        "results/logs/make_map_statistics/map_statistics.log",
+        "results/logs/make_pressure_statistics/pressure_statistics.log",
     benchmark:
-        "results/benchmarks/make_map_statistics/map_statistics.tsv"
+        "results/benchmarks/make_pressure_statistics/pressure_statistics.tsv"
     threads: 1
     resources:
-        mem_mb=LIGHT_JOB["mem_mb"],
-        runtime=LIGHT_JOB["runtime"],
+        mem_mb=series_analysis_job(3)["mem_mb"],
+        runtime=series_analysis_job(3)["runtime"],
     params:
-        stage="map-statistics",
-        settings=stage_settings("map-statistics"),
-        code=stage_code("map-statistics"),
+        stage="pressure-statistics",
+        settings=stage_settings("pressure-statistics"),
+        code=stage_code("pressure-statistics"),
     script:
         "../scripts/stage.py"
 

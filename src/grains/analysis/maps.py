@@ -2,8 +2,9 @@
 
 * :func:`stress_maps`: coarse-grained stress maps averaged over x, (pulse, z, y), for Figs. 6(b), 7.
 * :func:`mean_map`: the map averaged over rest states with its principal directions, Fig. 6(b).
-* :func:`map_statistics`: PDFs of Pi, C(n_p), increments dPi with their moments, PDFs and tail fits,
-  and the AUC of map observables, per outcome, Fig. 7.
+* :func:`grain_statistics`: PDFs of the per-grain pressure Pi_i, C(n_p), increments dPi with their
+  moments, PDFs and tail fits, and the AUC of rest-state observables, per outcome, Fig. 7
+  (:func:`pressure_statistics` at any set of points).
 * :func:`structure_statistics`: per-grain observables of the focal region (:mod:`structure`), force
   histograms, and their AUC.
 
@@ -188,44 +189,62 @@ def _tail_vars(groups, quantile):
     return data, coords
 
 
-def map_statistics(maps: xr.Dataset, bins: int = 60, tail_quantile: float = 0.9, phi_min: float = 0.3,
-                   tail_spacing: float | None = None, focal_k: float = 2.0) -> xr.Dataset:
-    """Statistics of the pressure maps of one amplitude (Fig. 7), per outcome (jammed, unjammed, all).
+def grain_pressure(stress) -> np.ndarray:
+    """Pi_i = tr sigma_i, (..., grain) [m g / d^2], of per-grain stresses (..., grain, 3, 3) or
+    (..., grain, 6) in the Voigt order of :data:`COMPONENTS` (the diagonal first)."""
+    stress = np.asarray(stress, float)
+    return np.trace(stress, axis1=-2, axis2=-1) if stress.shape[-2:] == (3, 3) else stress[..., :3].sum(axis=-1)
 
-    Cells: those whose packing fraction is at least ``phi_min`` in every rest state (inside the packing).
-    The tail fits use cells ``tail_spacing`` apart (default 2 w) to limit their mutual correlation.
-    Map observables scored by AUC: ``Pi_focal``, the mean Pi of the cells y^2/s_y^2 + z^2/s_z^2 <= k^2
-    (the focal spot, Sec. II.D), and ``Pi_sd``, the spatial standard deviation of Pi.
+
+def grain_statistics(x, stress, unjammed, P_DEM: float, n_p=None, bins: int = 60, tail_quantile: float = 0.9,
+                     focal_k: float = 2.0) -> xr.Dataset:
+    """Statistics of the per-grain pressure of the rest states of one amplitude (Fig. 7), per outcome.
+
+    Pi(r, n_p) is taken at the grains: Pi_i = tr sigma_i (:func:`grain_pressure`) of the Love-Weber stress
+    over the grain's own volume (grains.analysis.stress), every grain counted once, rattlers (Pi_i = 0)
+    included. The grains keep their identity, so C(n_p) (Eq. correl) is the Pearson coefficient over the
+    grains of two successive states and dPi the change grain by grain. x (pulse, grain, 3) [d] and stress
+    (pulse, grain, 6 or 3, 3) [m g / d^2] of rest states n_p (``n_p``, default 1..N); ``unjammed``
+    (pulse,) the outcome of the pulse that led to each. The tail fits use every grain (neighbours'
+    increments are correlated: read their evidence as optimistic). Scored by AUC for
+    the next pulse's outcome: ``Pi_focal``, the mean Pi_i of the grains of the focal region
+    (:func:`structure.focal_mask`, ``focal_k`` widths of the focused force), and ``Pi_sd``, the spread of
+    Pi_i over the grains.
     """
-    inside = (maps.phi.min("pulse") >= phi_min).values
-    Pi = maps.Pi.values
-    unjammed = maps.unjammed.values
-    between = outcome_between(unjammed)
-    cells = Pi[:, inside]
-    _, data, coords = _pdf_vars("Pi", _split3(cells, unjammed), bins, "local pressure Pi", STRESS)
-    n_rest = [np.count_nonzero(unjammed == k) for k in (0, 1)] + [np.count_nonzero(unjammed >= 0)]
+    x = np.asarray(x, float)
+    Pi = grain_pressure(stress)
+    if Pi.shape != x.shape[:2]:
+        raise ValueError(f"stress of shape {np.shape(stress)} for positions {x.shape}: need one tensor per grain "
+                         "and rest state")
+    scores = {"Pi_focal": np.array([Pi[p][structure.focal_mask(x[p], k=focal_k)].mean() for p in range(Pi.shape[0])]),
+              "Pi_sd": Pi.std(axis=1)}
+    n_p = np.arange(1, Pi.shape[0] + 1) if n_p is None else np.asarray(n_p)
+    return pressure_statistics(Pi, unjammed, n_p, P_DEM, scores, bins=bins, tail_quantile=tail_quantile)
 
-    C = successive_correlation(Pi, inside)
+
+def pressure_statistics(Pi, unjammed, n_p, P_DEM: float, scores: dict, bins: int = 60,
+                        tail_quantile: float = 0.9) -> xr.Dataset:
+    """PDFs of Pi, C(n_p), the increments dPi with their moments, PDFs and tail fits, and the AUC of the
+    ``scores`` (name: one value per rest state), per outcome (jammed, unjammed, all), of the pressures
+    Pi (pulse, point) [m g / d^2] at the points of successive rest states n_p; ``unjammed`` (pulse,): the
+    outcome of the pulse that led to each state. The tail fits use every point."""
+    Pi, unjammed = np.asarray(Pi, float), np.asarray(unjammed)
+    between = outcome_between(unjammed)
+    _, data, coords = _pdf_vars("Pi", _split3(Pi, unjammed), bins, "local pressure Pi", STRESS)
+    n_rest = [np.count_nonzero(unjammed == k) for k in (0, 1)] + [np.count_nonzero(unjammed >= 0)]
+    C = successive_correlation(Pi)
     C_groups = _split3(C, between)
     dPi = increments(Pi)
-    d_groups = _split3(dPi[:, inside], between)
+    d_groups = _split3(dPi, between)
     _, d_data, d_coords = _pdf_vars("dPi", d_groups, bins, "pressure increment dPi", STRESS)
-    h = float(maps.y[1] - maps.y[0]) if maps.sizes["y"] > 1 else 1.0
-    stride = max(1, int(round((2.0 * float(maps.width) if tail_spacing is None else tail_spacing) / h)))
-    thin = np.zeros_like(inside)
-    thin[::stride, ::stride] = True
-    t_data, t_coords = _tail_vars(_split3(dPi[:, inside & thin], between), tail_quantile)
-
-    s_y, s_z = structure.FOCUS_SIGMA[1:]
-    focal = ((maps.y / s_y) ** 2 + (maps.z / s_z) ** 2 <= focal_k**2).transpose("z", "y").values & inside
-    scores = {"Pi_focal": Pi[:, focal].mean(axis=1), "Pi_sd": cells.std(axis=1)}
-    a_data, a_coords = _auc_vars({k: v[:-1] for k, v in scores.items()}, between)
+    t_data, t_coords = _tail_vars(_split3(dPi, between), tail_quantile)
+    a_data, a_coords = _auc_vars({k: np.asarray(v)[:-1] for k, v in scores.items()}, between)
     o = ("outcome",)
     data.update(d_data, **t_data, **a_data)
     data.update({
         "n_rest": (o, np.array(n_rest), plain("number of rest states (split by the pulse that led to them)")),
-        "n_cells": ((), int(inside.sum()), plain("number of map cells inside the packing")),
-        "C": ("pair", C, plain("correlation coefficient C(n_p) of successive pressure maps, Eq. (correl)")),
+        "n_points": ((), int(Pi.shape[1]), plain("number of points r per rest state")),
+        "C": ("pair", C, plain("correlation coefficient C(n_p) of successive pressure fields, Eq. (correl)")),
         "unjammed_between": ("pair", between.astype("i1"),
                              _outcome_attrs("pulse n_p + 1, between rest states n_p and n_p + 1, unjammed")),
         "C_mean": (o, np.array([moments(g)[0] for g in C_groups]), plain("mean of C(n_p)")),
@@ -235,14 +254,16 @@ def map_statistics(maps: xr.Dataset, bins: int = 60, tail_quantile: float = 0.9,
                      reduced("mean pressure increment", STRESS)),
         "dPi_sd": (o, np.array([moments(g)[1] for g in d_groups]),
                    reduced("standard deviation of the pressure increments", STRESS)),
-        "Pi_focal": ("pulse", scores["Pi_focal"], reduced("mean Pi of the focal spot", STRESS)),
-        "Pi_sd": ("pulse", scores["Pi_sd"], reduced("spatial standard deviation of Pi", STRESS)),
     })
+    long_names = {"Pi_focal": "mean Pi of the focal spot", "Pi_sd": "spatial standard deviation of Pi"}
+    for name, v in scores.items():
+        data[name] = ("pulse", np.asarray(v, float), reduced(long_names.get(name, name), STRESS))
     coords.update(d_coords, **t_coords, **a_coords)
     coords.update({
         "outcome": ("outcome", np.array(OUTCOMES), plain("outcome of the pulse (jammed, unjammed, both)")),
-        "pair": ("pair", maps.pulse.values[:-1], plain("pulse number n_p of the first state of the pair")),
-        "pulse": maps.pulse, "P_DEM": maps.P_DEM,
+        "pair": ("pair", np.asarray(n_p)[:-1], plain("pulse number n_p of the first state of the pair")),
+        "pulse": ("pulse", np.asarray(n_p), plain("rest state n_p: pulses before it")),
+        "P_DEM": ((), float(P_DEM), plain("pulse amplitude P_DEM = sqrt(F / m g)")),
     })
     return xr.Dataset(data, coords)
 

@@ -11,7 +11,7 @@ Fig. 6(b) averages over x. Three definitions [m g / d^2], compression positive a
   fraction, about 1.6 times larger.
 * ``field``: tr sigma(r) of the 3-D coarse-grained field (:func:`coarse_grain.field`) at width w.
 * ``x_averaged``: its average over x (:func:`coarse_grain.x_averaged`, Fig. 6(b)); at the maps'
-  width and spacing, the maps of :func:`maps.stress_maps` and the C, dPi of :func:`maps.map_statistics`.
+  width and spacing, the maps of :func:`maps.stress_maps` (Fig. 6(b)) and their C, dPi.
 
 Choices:
 
@@ -20,7 +20,7 @@ Choices:
   Cell averages are exact integrals of the kernel, so h = w samples it without aliasing.
 * Points r inside the packing: the cells whose packing fraction, coarse-grained on the same cells with
   the maps' width w_ref (1 d) rather than w, is at least ``phi_min`` in every rest state of the series,
-  as :func:`maps.map_statistics` keeps cells (3-D for ``field``, averaged over x for ``x_averaged``).
+  (3-D for ``field``, averaged over x for ``x_averaged``).
   With w_ref fixed, the region of space is the same at every width and a change of w changes the
   smoothing only; at w < d it includes the voids between grains, where Pi falls towards 0.
 * Per pair of successive rest states (its outcome: :func:`increments.outcome_between`): C over the
@@ -55,13 +55,6 @@ LOG = logging.getLogger("grains")
 DEFINITIONS = ("grain", "field", "x_averaged")
 DEFAULTS = {"widths": (0.25, 0.5, 1.0, 2.0), "spacing": 0.5, "reference_width": 1.0, "phi_min": 0.3}  # [d], [1]
 _KERNEL = {"field": field, "x_averaged": x_averaged}
-
-
-def grain_pressure(stress) -> np.ndarray:
-    """Pi_i = tr sigma_i, (..., grain) [m g / d^2], of per-grain stresses (..., grain, 3, 3) or
-    (..., grain, 6) in the Voigt order of :data:`maps.COMPONENTS` (the diagonal first)."""
-    stress = np.asarray(stress, float)
-    return np.trace(stress, axis1=-2, axis2=-1) if stress.shape[-2:] == (3, 3) else stress[..., :3].sum(axis=-1)
 
 
 def cell_spacing(width: float, spacing: float) -> float:
@@ -159,7 +152,7 @@ def resolution(x, radius, stress, unjammed, P_DEM: float, lower, upper, widths=D
     cells and the region of the module docstring; n_p (pulse,) pulse numbers, default 0, 1, ...
     """
     x = np.asarray(x, float)
-    Pi_grain = grain_pressure(stress)
+    Pi_grain = maps.grain_pressure(stress)
     unjammed = np.asarray(unjammed)
     if Pi_grain.shape != x.shape[:2] or unjammed.shape != x.shape[:1]:
         raise ValueError(f"x {x.shape}, stress {np.shape(stress)}, unjammed {unjammed.shape}: need "

@@ -9,9 +9,10 @@ Labelling (:mod:`grains.analysis.maps`): rest state n_p is the packing after pul
 states of a series are n_p = 1..N, and ``unjammed[n_p]`` = summary.unjammed at pulse n_p. The packing
 before the first pulse (n_p = 0) has no stress in the rest file and is left out.
 
-* :func:`stress_maps_stage`: pressure maps (pulse, z, y) of the focal region (Fig. 6(b), 7).
-* :func:`map_statistics_stage`: the statistics of :func:`maps.map_statistics` for the jammed,
-  intermittent and fluidized series, stacked along ``regime`` in one dataset (Fig. 7);
+* :func:`stress_maps_stage`: pressure maps (pulse, z, y) of the focal region (Fig. 6(b)).
+* :func:`pressure_statistics_stage`: the statistics of the per-grain pressure
+  (:func:`maps.grain_statistics`) for the jammed, intermittent and fluidized series, stacked along
+  ``regime`` in one dataset (Fig. 7);
   :func:`regime_statistics` gives one regime back in the layout ``fig7_stats`` reads.
 * :func:`force_chains_stage`: the force chains of the last rest state across x = 0 (Fig. 6(a)).
 * :func:`structure_stage`: AUC of focal-region observables for the next pulse's outcome, from the
@@ -43,7 +44,7 @@ BINS = ("Pi_bin", "dPi_bin")  # per-regime bin coordinates, stacked as "<bin>_ce
 
 
 def stress_maps_stage(rest: xr.Dataset, summary: xr.Dataset, dem: dict, maps_cfg: dict) -> xr.Dataset:
-    """Coarse-grained stress maps, averaged over x, of every rest state of a series (Figs. 6(b), 7).
+    """Coarse-grained stress maps, averaged over x, of every rest state of a series (Fig. 6(b)).
 
     maps_cfg: ``spacing`` (cell size h [d], default 0.5), ``width`` (kernel width w [d], default 1),
     ``y_half`` (map |y| <= y_half [d], default the box half width) and ``z_max`` (map z <= z_max [d],
@@ -69,28 +70,30 @@ def stress_maps_stage(rest: xr.Dataset, summary: xr.Dataset, dem: dict, maps_cfg
     return out
 
 
-def map_statistics_stage(maps_by_regime: dict[str, xr.Dataset], statistics_cfg: dict,
-                         cases: dict[str, str] | None = None) -> xr.Dataset:
-    """Fig. 7: :func:`maps.map_statistics` of the jammed, intermittent and fluidized series, stacked.
+def pressure_statistics_stage(series_by_regime: dict[str, tuple[xr.Dataset, xr.Dataset]], statistics_cfg: dict,
+                              cases: dict[str, str] | None = None) -> xr.Dataset:
+    """Fig. 7: :func:`maps.grain_statistics` of the jammed, intermittent and fluidized series, stacked.
 
-    maps_by_regime: {regime: maps} for each of :data:`REGIMES`; statistics_cfg: ``bins``,
-    ``tail_quantile``, ``phi_min`` [1], ``focal_k`` [1] (defaults :data:`STATISTICS_DEFAULTS`);
-    cases: {regime: series case name}, recorded in the ``case`` coordinate. The series must have
-    the same pulse numbers. Each regime keeps its own bins, stored as ``Pi_bin_centre``,
+    series_by_regime: {regime: (rest, summary)} for each of :data:`REGIMES`; statistics_cfg: ``bins``,
+    ``tail_quantile``, ``focal_k`` [1] (defaults :data:`STATISTICS_DEFAULTS`; ``phi_min`` concerns map
+    cells, not grains); cases: {regime: series case name}, recorded in the ``case`` coordinate. The series
+    must have the same pulse numbers. Each regime keeps its own bins, stored as ``Pi_bin_centre``,
     ``dPi_bin_centre`` (regime, bin); :func:`regime_statistics` restores one regime.
     """
-    missing = [r for r in REGIMES if r not in maps_by_regime]
+    missing = [r for r in REGIMES if r not in series_by_regime]
     if missing:
-        raise ValueError(f"maps for regimes {missing} missing: need {list(REGIMES)}")
+        raise ValueError(f"series for regimes {missing} missing: need {list(REGIMES)}")
     cfg = {**STATISTICS_DEFAULTS, **statistics_cfg}
-    pulses = {r: maps_by_regime[r].pulse.values.tolist() for r in REGIMES}
+    pulses = {r: series_by_regime[r][0].pulse.values.tolist() for r in REGIMES}
     if any(p != pulses[REGIMES[0]] for p in pulses.values()):
         raise ValueError(f"pulse numbers differ between regimes ({ {r: len(p) for r, p in pulses.items()} } "
                          "rest states): series.n_pulses must be common")
     stats = []
     for r in REGIMES:
-        s = maps.map_statistics(maps_by_regime[r], bins=int(cfg["bins"]), tail_quantile=float(cfg["tail_quantile"]),
-                                phi_min=float(cfg["phi_min"]), focal_k=float(cfg["focal_k"]))
+        rest, summary = series_by_regime[r]
+        x, stress, unjammed, P_DEM = rest_arrays(rest, summary, maps.COMPONENTS)
+        s = maps.grain_statistics(x, stress, unjammed, P_DEM, n_p=rest.pulse.values, bins=int(cfg["bins"]),
+                                  tail_quantile=float(cfg["tail_quantile"]), focal_k=float(cfg["focal_k"]))
         for b in BINS:
             s[f"{b}_centre"] = (b, s[b].values, s[b].attrs)
             s = s.drop_vars(b)
@@ -100,12 +103,12 @@ def map_statistics_stage(maps_by_regime: dict[str, xr.Dataset], statistics_cfg: 
     out = out.assign_coords(regime=("regime", np.array(REGIMES), plain("regime of the series (Fig. 7(c))")),
                             case=("regime", np.array(names), plain("series case of the regime")))
     out.attrs = io.provenance({"statistics": statistics_cfg, "cases": cases or {}},
-                              title="Statistics of the pressure maps, jammed / intermittent / fluidized")
+                              title="Statistics of the per-grain pressure, jammed / intermittent / fluidized")
     return out
 
 
 def regime_statistics(stats: xr.Dataset, regime: str) -> xr.Dataset:
-    """One regime of :func:`map_statistics_stage`, in the layout of :func:`maps.map_statistics`."""
+    """One regime of :func:`pressure_statistics_stage`, in the layout of :func:`maps.pressure_statistics`."""
     s = stats.sel(regime=regime)
     for b in BINS:
         centre = s[f"{b}_centre"]

@@ -16,9 +16,9 @@ has the smallest AIC. Vuong's test (1989) for non-nested models compares two fam
 per-sample log-likelihood ratios l_k: V = sqrt(n) mean(l) / sd(l), asymptotically N(0, 1) when
 both fit equally well; V > 0 favours the first, two-sided p = 2 Phi(-|V|).
 
-The likelihoods assume independent samples. Map cells closer than the kernel width are correlated,
-so the caller should thin the cells (``maps.map_statistics`` keeps cells 2 w apart) or read the
-evidence as optimistic.
+The likelihoods assume independent samples. Map cells closer than the kernel width, and neighbouring
+grains, are correlated, so the caller should thin the points or read the evidence as optimistic
+(Fig. 7's fits, :func:`maps.grain_statistics`, use every grain).
 """
 
 from __future__ import annotations

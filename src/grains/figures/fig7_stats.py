@@ -1,6 +1,7 @@
-"""Fig. 7 (fig:stats): (a) PDF of Pi after unjamming and jammed pulses; (b) C(n_p) coloured by the outcome
-of the pulse between the two maps; (c) PDFs of the increments dPi at a jammed, an intermittent (split)
-and a fluidized amplitude, log-y."""
+"""Fig. 7 (fig:stats), in the paper's point-wise Pi (the per-grain pressure Pi_i = tr sigma_i,
+grains.analysis.maps.grain_statistics): (a) PDF of Pi after unjamming and jammed pulses; (b) C(n_p) over
+the grains of two successive rest states, coloured by the outcome of the pulse between them; (c) PDFs of
+the increments dPi, grain by grain, at a jammed, an intermittent (split) and a fluidized amplitude, log-y."""
 
 from __future__ import annotations
 
@@ -22,7 +23,7 @@ def _positive(p):
 
 
 def draw_pressure_pdf(ax, stats):
-    """PDF of Pi(r, n_p) over the map cells, split by the pulse that led to the rest state."""
+    """PDF of Pi(r, n_p) over the grains, split by the pulse that led to the rest state."""
     for outcome, line in LINES.items():
         n = int(stats.n_rest.sel(outcome=outcome))
         ax.plot(stats.Pi_bin, stats.Pi_pdf.sel(outcome=outcome), label=f"{outcome} ({n})", **line)
@@ -80,5 +81,5 @@ def build(jammed, intermittent, fluidized):
 
 
 def from_statistics(stats):
-    """Fig. 7 from the map statistics of the three regimes (grains.analysis.series.map_statistics_stage)."""
+    """Fig. 7 from the pressure statistics of the three regimes (grains.analysis.series.pressure_statistics_stage)."""
     return build(*(series.regime_statistics(stats, regime) for regime in series.REGIMES))
