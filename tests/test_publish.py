@@ -68,3 +68,19 @@ def test_the_record_covers_what_the_default_run_makes_and_nothing_on_demand():
     assert {"stage:packing", "stage:pulse-series", "figure:fig7_stats"} <= bare
     figures = [n.removeprefix("figure:") for n in stages.run_codes({}) if n.startswith("figure:")]
     assert stages.main_figures({}) == figures
+
+
+def test_the_record_names_the_tree_it_was_published_from_not_the_one_its_copies_leave(tmp_path, monkeypatch, caplog):
+    """A clean checkout whose published copies change tracked files: the record names the clean commit (the
+    describe is taken before the copies land); from a checkout already dirty, a warning says the record names
+    no commit."""
+    src, out = tmp_path / "fig.png", tmp_path / "paper-scene"
+    src.write_bytes(b"\x89PNG fake")
+    target = out / "figures" / "fig.png"
+    monkeypatch.setattr(io, "git_describe", lambda: "abc1234-dirty" if target.exists() else "abc1234")
+    record = publish.publish([src], [target], {"figure:fig": "bbbb"}, {}, out)
+    assert "git abc1234)" in record.attrs["source"]
+    with caplog.at_level("WARNING", logger="grains"):
+        again = publish.publish([src], [target], {"figure:fig": "bbbb"}, {}, out)
+    assert "git abc1234-dirty)" in again.attrs["source"]
+    assert "uncommitted changes" in caplog.text

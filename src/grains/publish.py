@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import logging
 import shutil
 from pathlib import Path
 
@@ -21,6 +22,7 @@ from grains import io
 from grains.errors import FileError
 from grains.io import plain
 
+LOG = logging.getLogger("grains")
 PROVENANCE = "provenance.nc"
 
 
@@ -33,6 +35,12 @@ def publish(sources: list, targets: list, codes: dict, config: dict, folder) -> 
     name, then rename) and return the provenance record of the copies, to be written to
     ``folder/provenance.nc``. ``codes``: {"stage:<name>" or "figure:<name>": code hash} of the run."""
     folder = Path(folder)
+    # what made the copies, taken before they land: the copies themselves change tracked files, and a
+    # describe taken after them would call the committed tree it ran from dirty
+    attrs = io.provenance({"config": config}, title="The default run's committed result", extra={"codes": codes})
+    if attrs["source"].endswith("-dirty)"):
+        LOG.warning("publishing from a checkout with uncommitted changes (%s): the record names no commit; "
+                    "commit, then publish again before committing %s", attrs["source"], folder)
     names = []
     for src, dst in zip(sources, targets, strict=True):
         dst = Path(dst)
@@ -48,8 +56,7 @@ def publish(sources: list, targets: list, codes: dict, config: dict, folder) -> 
         },
         coords={"file": ("file", np.array(names), plain("path in this folder"))},
     )
-    ds.attrs.update(io.provenance({"config": config}, title="The default run's committed result",
-                                  extra={"codes": codes}))
+    ds.attrs.update(attrs)
     return ds
 
 
