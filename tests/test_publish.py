@@ -1,6 +1,8 @@
 """The committed result (grains.publish): copies with their sha256 and the run's code and config, and
 stale() naming every way a folder differs from what the present code and config would make."""
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 import xarray as xr
@@ -70,17 +72,26 @@ def test_the_record_covers_what_the_default_run_makes_and_nothing_on_demand():
     assert stages.main_figures({}) == figures
 
 
-def test_the_record_names_the_tree_it_was_published_from_not_the_one_its_copies_leave(tmp_path, monkeypatch, caplog):
-    """A clean checkout whose published copies change tracked files: the record names the clean commit (the
-    describe is taken before the copies land); from a checkout already dirty, a warning says the record names
-    no commit."""
+def test_the_record_names_the_commit_whatever_its_own_folder_holds(tmp_path, monkeypatch, caplog):
+    """The published folder's own files do not make the checkout dirty (Snakemake deletes them before the job,
+    the copies change them): the record's source is checkout_state(folder); from a checkout dirty elsewhere, a
+    warning says the record names no commit."""
     src, out = tmp_path / "fig.png", tmp_path / "paper-scene"
     src.write_bytes(b"\x89PNG fake")
     target = out / "figures" / "fig.png"
-    monkeypatch.setattr(io, "git_describe", lambda: "abc1234-dirty" if target.exists() else "abc1234")
+    asked = []
+    monkeypatch.setattr(publish, "checkout_state", lambda folder: asked.append(folder) or "abc1234")
     record = publish.publish([src], [target], {"figure:fig": "bbbb"}, {}, out)
-    assert "git abc1234)" in record.attrs["source"]
+    assert "git abc1234)" in record.attrs["source"] and asked == [out]
+    monkeypatch.setattr(publish, "checkout_state", lambda folder: "abc1234-dirty")
     with caplog.at_level("WARNING", logger="grains"):
-        again = publish.publish([src], [target], {"figure:fig": "bbbb"}, {}, out)
-    assert "git abc1234-dirty)" in again.attrs["source"]
+        publish.publish([src], [target], {"figure:fig": "bbbb"}, {}, out)
     assert "uncommitted changes" in caplog.text
+
+
+def test_checkout_state_leaves_the_folder_out():
+    """In this checkout: the commit is io.git_describe's; with the whole checkout left out nothing can be
+    dirty, and outside a checkout the state is unknown."""
+    root = Path(__file__).parents[1]
+    assert publish.checkout_state(root) == io.git_describe().removesuffix("-dirty") != "unknown"
+    assert publish.checkout_state("/") == "unknown"          # not inside the checkout

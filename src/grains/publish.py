@@ -12,7 +12,9 @@ from __future__ import annotations
 import hashlib
 import json
 import logging
+import os
 import shutil
+import subprocess
 from pathlib import Path
 
 import numpy as np
@@ -35,9 +37,10 @@ def publish(sources: list, targets: list, codes: dict, config: dict, folder) -> 
     name, then rename) and return the provenance record of the copies, to be written to
     ``folder/provenance.nc``. ``codes``: {"stage:<name>" or "figure:<name>": code hash} of the run."""
     folder = Path(folder)
-    # what made the copies, taken before they land: the copies themselves change tracked files, and a
-    # describe taken after them would call the committed tree it ran from dirty
+    # what made the copies: the folder's own files are left out of the checkout's state, since Snakemake
+    # deletes them before this job and the copies change them (else every publication reads as dirty)
     attrs = io.provenance({"config": config}, title="The default run's committed result", extra={"codes": codes})
+    attrs["source"] = f"{attrs['source'].rsplit(', git ', 1)[0]}, git {checkout_state(folder)})"
     if attrs["source"].endswith("-dirty)"):
         LOG.warning("publishing from a checkout with uncommitted changes (%s): the record names no commit; "
                     "commit, then publish again before committing %s", attrs["source"], folder)
@@ -58,6 +61,22 @@ def publish(sources: list, targets: list, codes: dict, config: dict, folder) -> 
     )
     ds.attrs.update(attrs)
     return ds
+
+
+def checkout_state(folder) -> str:
+    """``git describe --always`` of the checkout holding the package, with ``-dirty`` where a tracked file
+    outside ``folder`` has uncommitted changes, or "unknown" outside a git checkout."""
+    def git(*args, cwd=Path(__file__).parent):
+        return subprocess.run(["git", *args], cwd=cwd, capture_output=True, text=True, timeout=10,
+                              check=True).stdout.strip()
+
+    try:
+        top = Path(git("rev-parse", "--show-toplevel"))
+        inside = Path(os.path.abspath(folder)).relative_to(top).as_posix()
+        changed = git("status", "--porcelain", "--untracked-files=no", "--", ".", f":(exclude){inside}", cwd=top)
+        return git("describe", "--always") + ("-dirty" if changed else "")
+    except (OSError, ValueError, subprocess.SubprocessError):
+        return "unknown"
 
 
 def stale(folder, codes: dict, config: dict) -> list[str]:
