@@ -1,10 +1,11 @@
-"""Paired unjamming fractions (grains.analysis.paired): Newcombe's method-10 interval and McNemar's test."""
+"""Paired unjamming fractions (grains.analysis.paired): Tango's score interval and McNemar's test."""
 
 import numpy as np
 import pytest
 
-from grains.analysis.paired import paired_difference, pairs_for_half_width
-from grains.analysis.scan import wilson_interval
+from scipy.stats import norm
+
+from grains.analysis.paired import paired_difference, pairs_for_half_width, score, tango_interval
 from grains.errors import ConfigError
 
 
@@ -15,16 +16,24 @@ def table(both, b_only, a_only, neither):
     return np.array(a), np.array(b)
 
 
-def test_uncorrelated_outcomes_give_the_unpaired_newcombe_interval():
-    """With the correlation phi = 0 (both x neither = a_only x b_only), method 10 is the unpaired hybrid
-    Wilson interval of the two marginals, to rounding."""
-    a, b = table(6, 3, 4, 2)                      # 6 x 2 = 4 x 3
-    pd = paired_difference(a, b)
-    (la, lb), (ua, ub) = wilson_interval(np.array([a.sum(), b.sum()]), a.size)
-    pa, pb = a.mean(), b.mean()
-    assert pd.difference == pytest.approx(pb - pa, abs=1e-15)
-    assert pd.low == pytest.approx(pb - pa - np.hypot(pb - lb, ua - pa), abs=1e-12)
-    assert pd.high == pytest.approx(pb - pa + np.hypot(ub - pb, pa - la), abs=1e-12)
+def test_no_discordant_pair_leaves_the_closed_form_width():
+    """b = c = 0 of n pairs: T(Delta) = -sqrt(n Delta / (1 - Delta)) for Delta > 0, so the bounds are
+    +-z^2 / (n + z^2) (1e-9), whatever the marginals (a point for Newcombe's method 10 at phi = 1/2)."""
+    z2 = norm.ppf(0.975) ** 2
+    for both, neither in ((12, 12), (3, 61), (0, 24)):
+        pd = paired_difference(*table(both, 0, 0, neither))
+        n = both + neither
+        assert (pd.low, pd.high) == pytest.approx((-z2 / (n + z2), z2 / (n + z2)), abs=1e-9)
+
+
+def test_the_bounds_are_where_the_score_reaches_z():
+    """|T| = z at both bounds (1e-8), and T(Delta_hat) = 0 inside."""
+    z = norm.ppf(0.975)
+    b, c, n = 9, 3, 64
+    low, high = tango_interval(b, c, n)
+    assert score(b, c, n, low) == pytest.approx(z, abs=1e-8)
+    assert score(b, c, n, high) == pytest.approx(-z, abs=1e-8)
+    assert score(b, c, n, (b - c) / n) == pytest.approx(0.0, abs=1e-12) and low < (b - c) / n < high
 
 
 def test_swapping_the_settings_negates_the_interval_and_keeps_the_test():
@@ -64,9 +73,12 @@ def test_interval_covers_the_true_difference_at_its_level():
 
 
 def test_states_needed_for_a_half_width():
-    """n = z^2 q / h^2: at 25 % discordance, +-0.1 needs 97 states; 4 x as many for half the width."""
-    assert pairs_for_half_width(0.25, 0.1) == 97
-    assert pairs_for_half_width(0.25, 0.05) == 385
+    """n = z^2 (q + h) / h^2 - z^2: with no discordance, the n whose closed-form bound z^2 / (n + z^2) is h;
+    at 25 % discordance, +-0.1 needs 131 states."""
+    z2 = norm.ppf(0.975) ** 2
+    n0 = pairs_for_half_width(0.0, 0.1)
+    assert z2 / (n0 + z2) <= 0.1 < z2 / (n0 - 1 + z2)
+    assert pairs_for_half_width(0.25, 0.1) == 131
 
 
 def test_unequal_or_empty_outcomes_are_refused():
