@@ -121,8 +121,8 @@ def run(args) -> dict:
 
 
 TABLE = ("| P_DEM | arm | states | phi ref. | phi arm | arm - ref. (95 % paired) | McNemar p | discordant | "
-         "V / V_ref - 1, mean [95 %] | grains differing > d/10, median (jammed / unjamming ref.) | CPU / ref. |\n"
-         "|---|---|---|---|---|---|---|---|---|---|---|")
+         "V / V_ref - 1, mean [95 %] | grains differing > d/10, median (jammed / unjamming ref.) | CPU / ref. | "
+         "states for +-0.1 |\n|---|---|---|---|---|---|---|---|---|---|---|---|")
 
 
 def summarize(out: dict) -> list[str]:
@@ -134,7 +134,7 @@ def summarize(out: dict) -> list[str]:
     ref_cpu = np.median([r["cpu_s"] for r in ref[:n]])
     print(f"\n== P_DEM = {out['P_DEM']:g}: {n} rest states; reference phi = {ref_unj.mean():.3f} "
           f"({ref_unj.sum()}/{n}), median CPU {ref_cpu:.1f} s/pulse")
-    control, table = None, []
+    table = []
     for name, rows in out["arms"].items():
         rows = rows[:n]
         unj = np.array([r["unjammed"] for r in rows], bool)
@@ -159,13 +159,9 @@ def summarize(out: dict) -> list[str]:
         table.append(f"| {out['P_DEM']:g} | {name} | {n} | {ref_unj.sum()}/{n} | {unj.sum()}/{n} | "
                      f"{pd.difference:+.3f} [{pd.low:+.3f}, {pd.high:+.3f}] | {pd.p_value:.2g} | "
                      f"{pd.b_only} + {pd.a_only} | {rel[0]:+.3f} [{rel[0] - rel[1]:+.3f}, {rel[0] + rel[1]:+.3f}] | "
-                     f"{med[0]} / {med[1]} | {cpu / ref_cpu:.2f} |")
-        if name == CONTROL:
-            control = pd
-    if control is not None:
-        for h in (0.1, 0.05):
-            print(f"states for a +-{h:g} interval at the control's discordance {control.discordance:.3f}: "
-                  f"{pairs_for_half_width(max(control.discordance, 1.0 / n), h)}")
+                     f"{med[0]} / {med[1]} | {cpu / ref_cpu:.2f} | {pairs_for_half_width(pd.discordance, 0.1)} |")
+        print(f"   states for a +-0.1 interval at this discordance ({pd.discordance:.3f}): "
+              f"{pairs_for_half_width(pd.discordance, 0.1)}; for +-0.05: {pairs_for_half_width(pd.discordance, 0.05)}")
     return table
 
 
