@@ -96,8 +96,7 @@ def run(args) -> dict:
         out["arms"] = {name: old["arms"][name][:done] for name in arms}
         state = GrainState.from_dataset(saved)
         rng = np.random.default_rng(0)
-        for _ in range(done):                             # the control's draws so far, replayed
-            nudged(state, rng)
+        rng.normal(size=(done,) + state.x.shape)          # the control's draws so far, skipped
         print(f"resuming after {done} states from {restart}", flush=True)
     wall0 = time.perf_counter()
     for k in range(done, args.states):
