@@ -43,6 +43,7 @@ include: "workflow/rules/fit.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/view.smk"
 include: "workflow/rules/tradeoff.smk"
+include: "workflow/rules/sensitivity.smk"
 include: "workflow/rules/movie.smk"
 
 

@@ -31,9 +31,11 @@ pulses:
   rest_on: {enabled: false, ke_per_grain: 1.0e-6}   # off: the skip changes phi within its noise only (docs/pulses.md)
   unjam: {distance: 1.0, count: 2}
   plane: {cell: 1.0, half_width: 0.5}
-scan:                    # 4 pulses per chain on the bracket, 8 on 4 amplitudes inside it, 2 packings
-  bracket: {P_DEM: [10.0, 12.0, 14.0, 16.0], n_pulses: 4}
-  refine: {n_points: 4, n_pulses: 8, resolution: 0.25}
+scan:                    # adaptive: one 4-pulse chain per packing per round, until P_1/2 is within +-0.3
+  P_DEM: [10.0, 16.0]
+  n_pulses: 4
+  half_width: 0.3
+  max_rounds: 10
 # The amplitudes, named after the scan (results/scan/threshold.nc, 2026-12-18): phi = 0/8 at 12, 6/16 at 12.75,
 # 8/16 at 13.5, 14/16 at 14.5, 16/16 at 15.25; P_1/2 = 13.29 (95 % profile interval 12.96-13.59), the
 # logistic's phi = 0.1 / 0.9 at 12.16 / 14.43. As the paper's 9 / 10 / 11 sit at 0.9 / 1 / 1.1 P_1/2 and
@@ -61,4 +63,38 @@ stress:
   chains: {x0: 0.0, half_width: 0.5}
 fit: {scale: 1.0, n_bins: 400, level: 0.95, profile: true, seed: 1, n_pulses: 1000, n_realizations: 20,
       n_P: 41, cycle_realizations: 200}
+# What the paper leaves open, measured (docs/paper.md): one choice at a time, each value its own adaptive scan
+# on packings 1 and 2 (a value that reaches the packing rains its own). On demand: snakemake --cores 2 sensitivity
+sensitivity:
+  scan: {P_DEM: [6.0, 18.0], max_rounds: 8}   # a wider range than the main scan's (a variant may move P_1/2 far); at most 64 pulses
+  choices:
+    pile_height:
+      label: "grains in the pile (its height)"
+      values: {n4000: {dem.grains.n: 4000}, n5500: {dem.grains.n: 5500},
+               n10000: {dem.grains.n: 10000, dem.box.L_z: 62.0}}
+    preparation:
+      label: "preparation of the packing"
+      values: {slow_rain: {packing.rain.fraction: 0.05}, fast_rain: {packing.rain.fraction: 0.3},
+               fill: {packing.method: fill, packing.fill.fraction: 0.2}, frictionless: {packing.mu: 0.0}}
+    focus_height:
+      label: "focus height z0 [d]"
+      values: {z1: {dem.focus.z0: 1.0}, z2.5: {dem.focus.z0: 2.5}, z5: {dem.focus.z0: 5.0}}
+    force_scaling:
+      label: "force on a grain of diameter D, (D/d)^k"
+      values: {k2: {dem.focus.size_exponent: 2.0}, k3: {dem.focus.size_exponent: 3.0}}
+    tangential_stiffness:
+      label: "k_t / k_n"
+      values: {half: {dem.contact.k_t: 5.0e+3}, one: {dem.contact.k_t: 1.0e+4}}
+    tangential_dashpot:
+      label: "tangential dashpot / normal"
+      values: {none: {dem.contact.damping_t: 0.0}, one: {dem.contact.damping_t: 1.0}}
+    wall_friction:
+      label: "wall friction mu_wall"
+      values: {smooth: {dem.contact.mu_wall: 0.0}, rough: {dem.contact.mu_wall: 0.5}}
+    T_on:
+      label: "T_on [sqrt(d/g)]"
+      values: {T5: {pulses.T_on: 5.0}, T20: {pulses.T_on: 20.0}}
+    rest_test:
+      label: "rest test between pulses"
+      values: {strict: {pulses.rest.max_speed: 5.0e-3, pulses.rest.ke_per_grain: 1.0e-7}}
 publish: {folder: results/paper-scene}   # the figures and their small datasets, committed (README)

@@ -31,9 +31,11 @@ pulses:
   rest_on: {enabled: false, ke_per_grain: 1.0e-6}   # as config/config.yaml
   unjam: {distance: 1.0, count: 2}
   plane: {cell: 1.0, half_width: 0.5}
-scan:                   # both packings: 8 pulses per chain on the bracket, 16 on 6 amplitudes inside it
-  bracket: {P_DEM: [10.0, 12.0, 14.0, 16.0], n_pulses: 8}
-  refine: {n_points: 6, n_pulses: 16, resolution: 0.25}
+scan:                   # adaptive: one 8-pulse chain per packing per round, until P_1/2 is within +-0.2
+  P_DEM: [10.0, 16.0]
+  n_pulses: 8
+  half_width: 0.2
+  max_rounds: 12
 # The amplitudes of config/config.yaml, chosen by its threshold scan (P_1/2 = 13.29 there; see its header).
 # The trio of Figs. 4(b), 6 and 7 is re-chosen from these 200-pulse series themselves (measured 2026-12-18,
 # docs/paper.md): a pile pulsed for hundreds of pulses unjams more easily than the fresh rainfall packing the

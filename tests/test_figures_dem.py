@@ -101,22 +101,28 @@ def test_fig5_closes_the_loop_at_the_top_step_and_draws_each_packing():
     assert "none" in fig.axes[0].texts[0].get_text()      # phi never crosses 1/2
 
 
-def test_fig_scan_draws_both_passes_each_packing_and_the_interval(tmp_path):
-    """Chains on two packings, a coarse pass and a fine one: one marker series per pass, one per packing,
-    the fit and the P_1/2 band spanning the profile interval."""
+def test_fig_scan_draws_each_packing_the_interval_and_the_trace(tmp_path):
+    """Chains on two packings in four rounds: pooled phi, one marker series per packing, the fit and the
+    P_1/2 band spanning the profile interval; (b) one point per round at the pulses run so far, the
+    target band +-half_width around the last P_1/2."""
     from grains.analysis import scan
     from grains.figures import fig_scan
     from tests.helpers import check_written
 
     rng = np.random.default_rng(2)
     chains = [xr.Dataset({"P_DEM": ("pulse", np.full(8, P)), "unjammed": ("pulse", rng.random(8) < (P - 10) / 4)},
-                         attrs={"seed": s, "scan_pass": step})
-              for s in (1, 2) for P, step in ((10.0, "bracket"), (14.0, "bracket"), (11.5, "refine"), (12.5, "refine"))]
-    ds = scan.threshold_stage(chains, 0.95)
+                         attrs={"seed": s, "scan_round": r})
+              for s in (1, 2) for r, P in enumerate((10.0, 14.0, 11.5, 12.5))]
+    config = {"P_DEM": [10.0, 16.0], "width": [0.05, 3.0], "half_width": 0.3, "level": 0.95}
+    ds = scan.threshold_stage(chains, config)
     fig = fig_scan.build(ds)
-    ax = fig.axes[0]
+    ax, trace = fig.axes
     labels = ax.get_legend_handles_labels()[1]
-    assert labels[0].startswith("$P_{1/2}$") and "coarse pass, all packings" in labels and "fine pass, all packings" in labels
+    assert labels[0].startswith("$P_{1/2}$") and "all packings and rounds" in labels and "one packing" in labels
     band = ax.patches[0].get_extents().transformed(ax.transData.inverted())
     assert band.x0 == pytest.approx(float(ds.P_half_low)) and band.x1 == pytest.approx(float(ds.P_half_high))
+    profile = trace.lines[0]
+    np.testing.assert_array_equal(profile.get_xdata(), [16, 32, 48, 64])
+    target = trace.patches[0].get_extents().transformed(trace.transData.inverted())
+    assert target.y0 == pytest.approx(float(ds.P_half) - 0.3) and target.y1 == pytest.approx(float(ds.P_half) + 0.3)
     check_written(tmp_path, fig, "fig_scan")

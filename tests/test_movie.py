@@ -138,7 +138,7 @@ def synthetic_slab(n_frames: int = 6, n_grains: int = 12) -> xr.Dataset:
          "force_on": ("frame", (np.arange(n_frames) < n_frames // 2).astype("i1")),
          "radius": ("grain", rng.uniform(0.4, 0.6, n_grains))},
         coords={"frame": ("frame", 3 * np.arange(n_frames)), "time": ("frame", t), "L_y": 5.0, "L_z": 12.0,
-                "sigma_y": 1.0, "sigma_z": 2.5, "P_DEM": 5.0, "slab_half_width": 0.6})
+                "sigma_y": 1.0, "sigma_z": 2.5, "z0": 0.0, "P_DEM": 5.0, "slab_half_width": 0.6})
 
 
 @pytest.mark.parametrize("colour", ["displacement", "speed"])

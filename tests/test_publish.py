@@ -61,7 +61,7 @@ def test_the_record_covers_what_the_default_run_makes_and_nothing_on_demand():
         return set(stages.run_codes(config))
 
     bare, full = names({}), names({"scan": {}, "publish": {}})
-    scan = {"stage:scan-chain", "stage:scan-bracket", "stage:scan-threshold", "figure:fig_scan"}
+    scan = {"stage:scan-chain", "stage:scan-design", "stage:scan-threshold", "figure:fig_scan"}
     assert full - bare == scan | {"stage:movie-pulse", "stage:movie"}
     assert names({"scan": {}}) - bare == scan
     on_demand = {"stage:publish", "stage:export", "stage:tradeoff-packing", "stage:tradeoff-series",

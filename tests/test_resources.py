@@ -48,7 +48,7 @@ def test_paper_requests_are_the_readme_numbers():
     assert resources.dem_job(cfg, "sweep")["runtime"] == 254
     assert resources.dem_job(cfg, "packing")["runtime"] == 22
     assert resources.dem_job(cfg, "single")["runtime"] == 5
-    assert resources.dem_job(cfg, "refine")["runtime"] == 45
+    assert resources.dem_job(cfg, "scan")["runtime"] == 24
     assert resources.series_analysis_job(cfg) == {"runtime": 10, "mem_mb": 2508}
     assert resources.light_job() == {"runtime": 3, "mem_mb": 1000}
 
@@ -73,11 +73,11 @@ def test_unknown_stage_is_named():
 
 def test_longest_chains_first_and_the_packings_before_them():
     """The paper's statistics run the 200-pulse series first, the default scene its 52-pulse sweep; the
-    scan counts its coarse and fine chain in a row; without a scan section it has nothing to run."""
+    scan counts the chains of its rounds in a row (12 x 8 and 10 x 4 pulses at most); without a scan section it has nothing to run."""
     paper, default = load("paper.yaml"), load("config.yaml")
-    assert resources.chain_pulses(paper, "scan") == 8 + 16
+    assert resources.chain_pulses(paper, "scan") == 8 * 12
     assert resources.chain_pulses(default, "sweep") == 4 * (2 * 7 - 1)
-    assert resources.priorities(paper) == {"packing": 4, "series": 3, "sweep": 2, "scan": 1, "single": 0}
-    assert resources.priorities(default) == {"packing": 4, "sweep": 3, "series": 2, "scan": 1, "single": 0}
+    assert resources.priorities(paper) == {"packing": 4, "series": 3, "scan": 2, "sweep": 1, "single": 0}
+    assert resources.priorities(default) == {"packing": 4, "sweep": 3, "scan": 2, "series": 1, "single": 0}
     small = load("small.yaml")
     assert resources.chain_pulses(small, "scan") == 0 and resources.priorities(small)["scan"] == 0

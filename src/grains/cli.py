@@ -34,12 +34,12 @@ def _parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="stage", required=True, metavar="STAGE")
     for st in stages.STAGES.values():
         p = sub.add_parser(st.name, help=st.help, description=st.help)
-        lists = [name for name in st.inputs if name.endswith("+")]
+        lists = [name for name in st.inputs if name.endswith(("+", "*"))]
         for name in st.inputs:     # one list of inputs is positional; several are flags (outputs first)
-            if name.endswith("+") and len(lists) > 1:
-                p.add_argument(f"--{name[:-1]}", nargs="+", required=True, metavar="FILE")
-            elif name.endswith("+"):
-                p.add_argument(name[:-1], nargs="+", metavar=name[:-1].upper())
+            if name in lists and len(lists) > 1:
+                p.add_argument(f"--{name[:-1]}", nargs=name[-1], required=True, metavar="FILE")
+            elif name in lists:
+                p.add_argument(name[:-1], nargs=name[-1], metavar=name[:-1].upper())
             else:
                 p.add_argument(name)
         for name in st.outputs:

@@ -9,6 +9,7 @@ lists and scalars replace. Every error of a config is reported at once, one line
 from __future__ import annotations
 
 import copy
+import json
 import os
 import re
 from collections.abc import Mapping
@@ -235,8 +236,9 @@ def _cross_field(config: dict) -> list[str]:
         scan.setdefault("seeds", list(seeds))
         outside = [s for s in scan["seeds"] if s not in seeds]
         check(not outside, "scan.seeds", scan["seeds"], f"each one of packing.seeds = {seeds}")
-        P = scan["bracket"]["P_DEM"]
-        check(all(b > a for a, b in zip(P, P[1:])), "scan.bracket.P_DEM", P, "strictly increasing")
+        for key in ("P_DEM", "width"):
+            low, high = scan[key]
+            check(high > low, f"scan.{key}", scan[key], "[low, high] with low < high")
     model = config["model"]
     check(model["sigma_max"] > model["sigma_min"], "model.sigma_max", model["sigma_max"],
           f"> model.sigma_min = {model['sigma_min']}")
@@ -245,6 +247,54 @@ def _cross_field(config: dict) -> list[str]:
           f"> acoustics.P_min = {acoustics['P_min']}")
     if "tradeoff" in config:
         problems += _tradeoff_problems(config, settings=not problems)
+    if "sensitivity" in config:
+        problems += _sensitivity_problems(config, variants=not problems)
+    return problems
+
+
+_VARIANTS: dict[str, dict] = {}
+
+
+def variant_config(config: dict, variant: str) -> dict:
+    """The validated configuration of one variant of the sensitivity study (grains.variants), cached; or
+    ConfigError naming the variant's patch and what is wrong with it."""
+    from grains import variants as study
+
+    key = json.dumps([config, variant], sort_keys=True, default=str)
+    if key not in _VARIANTS:
+        cfg, where = study.unvalidated(config, variant)
+        try:
+            _VARIANTS[key] = validate(cfg)
+        except ConfigError as err:   # its problems without the header that names the config's files
+            lines = str(err).splitlines()
+            detail = "; ".join(line.strip() for line in lines[1:]) or lines[0]
+            patch = study.variants(config)[variant][2]
+            raise ConfigError(f"{where} = {patch}: {detail}") from None
+    return _VARIANTS[key]
+
+
+def _sensitivity_problems(config: dict, variants: bool) -> list[str]:
+    """The sensitivity study needs the scan it varies, and its packings: sensitivity.seeds among
+    packing.seeds where a variant starts from the main workflow's packings; then (when ``variants``: the
+    rest of the config is sound) every variant must be a valid configuration, before any run."""
+    from grains import variants as study
+
+    if "scan" not in config:
+        return ["sensitivity: needs the scan section it varies (each variant's threshold is a scan)"]
+    table = study.variants(config)
+    problems = []
+    reused = [name for name, (_, _, patch) in table.items() if not study.changes_packing(patch)]
+    outside = [s for s in study.seeds(config) if s not in config["packing"]["seeds"]]
+    if reused and outside:
+        problems.append(f"sensitivity.seeds = {study.seeds(config)}: must be each one of packing.seeds = "
+                        f"{config['packing']['seeds']} (variants {', '.join(reused)} start from its packings)")
+    if problems or not variants:
+        return problems
+    for name in table:
+        try:
+            variant_config(config, name)
+        except ConfigError as err:
+            problems.append(str(err))
     return problems
 
 
@@ -263,13 +313,17 @@ def _gathered(problems: list[str], fn, *args):
 
 
 def check_rain(dem, packing: dict) -> None:
-    """The rainfall's insertion layer must clear the settled pile (:func:`grains.dem.packing.check_rain_fits`),
-    checked on the diameters of seed 0 (the bound is loose enough for any seed)."""
+    """The preparation's parameters (grains.dem.params.PackingParams); for a rainfall, its insertion layer
+    must clear the settled pile (:func:`grains.dem.packing.check_rain_fits`), checked on the diameters of
+    seed 0 (the bound is loose enough for any seed). A dilute fill needs no layer: it runs in a taller
+    box where the scene's cannot hold it."""
     import numpy as np
 
-    from grains.dem.params import check_rain_fits, draw_diameters, rain_params_from_dict
+    from grains.dem.params import PackingParams, check_rain_fits, draw_diameters
 
-    check_rain_fits(dem, rain_params_from_dict(packing["rain"]), draw_diameters(dem.grains, np.random.default_rng(0)))
+    prepared = PackingParams.from_dict(packing)
+    if prepared.method == "rain":
+        check_rain_fits(dem, prepared.rain, draw_diameters(dem.grains, np.random.default_rng(0)))
 
 
 def _tradeoff_problems(config: dict, settings: bool) -> list[str]:

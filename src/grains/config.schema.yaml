@@ -20,6 +20,7 @@ properties:
           k_n: {type: number, exclusiveMinimum: 0, default: 1.0e+4, description: "normal stiffness [m g / d], > 0"}
           e: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.86, description: "restitution [1], in (0, 1]"}
           mu: {type: number, minimum: 0, default: 0.1, description: "Coulomb friction, grains and walls [1], >= 0"}
+          mu_wall: {type: [number, "null"], minimum: 0, default: null, description: "Coulomb friction of the grain-wall contacts [1], >= 0 (the cell's walls need not be of the grains' material); null: mu"}
           k_t: {type: [number, "null"], exclusiveMinimum: 0, default: null, description: "tangential stiffness [m g / d]; null: 2/7 k_n"}
           damping_t: {type: number, minimum: 0, default: 0.5, description: "tangential dashpot as a fraction of the normal one [1], >= 0"}
       grains:
@@ -47,6 +48,8 @@ properties:
           sigma_x: {type: number, exclusiveMinimum: 0, default: 1.0, description: "focal width along x [d], > 0"}
           sigma_y: {type: number, exclusiveMinimum: 0, default: 1.0, description: "focal width along y [d], > 0"}
           sigma_z: {type: number, exclusiveMinimum: 0, default: 2.5, description: "focal depth [d], > 0"}
+          z0: {type: number, minimum: 0, default: 0.0, description: "height of the focus above the bottom wall [d], >= 0 and below dem.box.L_z (paper: 0, the focus on the cell's floor)"}
+          size_exponent: {type: number, minimum: 0, maximum: 3, default: 0.0, description: "k of the force F (D/d)^k on a grain of diameter D [1], in [0, 3]: 0 the same force on every grain (paper), 2 on the cross-section (Sec. II.C's Pi_rad pi r^2), 3 on the volume"}
       numerics:
         type: object
         additionalProperties: false
@@ -60,7 +63,7 @@ properties:
   packing:
     type: object
     additionalProperties: false
-    description: rainfall preparation of the initial packings
+    description: preparation of the initial packings, by rainfall or by a dilute fill, left to rest under gravity
     properties:
       seeds:
         type: array
@@ -68,6 +71,14 @@ properties:
         uniqueItems: true
         items: {type: integer, minimum: 0}
         description: "one packing per seed (non-negative integers)"
+      method: {enum: [rain, fill], default: rain, description: "rain: batches rained from an insertion layer under the top wall; fill: every grain placed at once in a dilute random column (packing.fill), left to fall"}
+      mu: {type: [number, "null"], minimum: 0, default: null, description: "Coulomb friction of every contact, grains and walls, while the packing is poured and settles [1], >= 0; the packing at rest then settles again with the run's (0: a frictionless, denser preparation); null: the run's"}
+      fill:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          fraction: {type: number, exclusiveMinimum: 0, maximum: 0.3, default: 0.1, description: "volume fraction of the dilute fill, in (0, 0.3]; the column is grain volume / (L_x L_y fraction) high, in a taller box where it does not fit the scene's"}
       rain:
         type: object
         additionalProperties: false
@@ -210,37 +221,33 @@ properties:
   scan:
     type: object
     additionalProperties: false
-    description: "the unjamming threshold of the scene located by measurement: short chains of pulses from each packing at rest, first on a coarse bracket of amplitudes, then on amplitudes refined inside it (results/scan/, the figure fig_scan); off the scene's other stages, which name their amplitudes"
-    required: [bracket]
+    description: "the unjamming threshold of the scene located by measurement: rounds of short chains of pulses, one from each packing at rest per round, each round where it narrows P_1/2 most (grains.analysis.adaptive), until P_1/2 is resolved (results/scan/, the figure fig_scan); off the scene's other stages, which name their amplitudes"
+    required: [P_DEM]
     properties:
       seeds:
         type: array
         minItems: 1
         uniqueItems: true
         items: {type: integer, minimum: 0}
-        description: "packings scanned (each one of packing.seeds; default packing.seeds); each chain starts from the packing at rest"
-      bracket:
-        type: object
-        additionalProperties: false
-        required: [P_DEM]
-        description: "the coarse pass: it must contain an amplitude where no pulse unjams and, above it, one where every pulse does"
-        properties:
-          P_DEM:
-            type: array
-            minItems: 2
-            items: {type: number, exclusiveMinimum: 0}
-            description: "amplitudes of the coarse pass (> 0, increasing)"
-          n_pulses: {type: integer, minimum: 1, default: 4, description: "pulses per chain of the coarse pass, >= 1"}
-      refine:
-        type: object
-        additionalProperties: false
-        default: {}
-        description: "the fine pass, inside the coarse pass's interval from its last amplitude with phi = 0 to its first with phi = 1"
-        properties:
-          n_points: {type: integer, minimum: 1, default: 4, description: "amplitudes of the fine pass, evenly inside that interval, >= 1"}
-          n_pulses: {type: integer, minimum: 1, default: 8, description: "pulses per chain of the fine pass, >= 1"}
-          resolution: {type: number, exclusiveMinimum: 0, default: 0.05, description: "the fine amplitudes are rounded to multiples of this, > 0"}
-      level: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.95, description: "confidence level of phi's Wilson intervals and of P_1/2's profile interval, in (0, 1)"}
+        description: "packings scanned (each one of packing.seeds; default packing.seeds): one chain from each per round, run side by side; each chain starts from the packing at rest"
+      P_DEM:
+        type: array
+        minItems: 2
+        maxItems: 2
+        items: {type: number, exclusiveMinimum: 0}
+        description: "[low, high]: the range P_1/2 is sought in (a flat prior) and the chains' amplitudes are drawn from (> 0, low < high)"
+      width:
+        type: array
+        minItems: 2
+        maxItems: 2
+        items: {type: number, exclusiveMinimum: 0}
+        default: [0.05, 3.0]
+        description: "[low, high]: the range of the logistic's width w (a prior flat in log w; > 0, low < high)"
+      resolution: {type: number, exclusiveMinimum: 0, default: 0.25, description: "the chains' amplitudes are multiples of this in P_DEM, > 0"}
+      n_pulses: {type: integer, minimum: 1, default: 4, description: "pulses per chain, >= 1"}
+      half_width: {type: number, exclusiveMinimum: 0, default: 0.3, description: "the scan stops when P_1/2's profile-likelihood and credible intervals at scan.level are both at most 2 half_width wide, > 0"}
+      max_rounds: {type: integer, minimum: 1, maximum: 100, default: 8, description: "the scan stops after this many rounds whatever the interval, in [1, 100]"}
+      level: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.95, description: "confidence level of phi's Wilson intervals and of P_1/2's intervals, in (0, 1)"}
   publish:
     type: object
     additionalProperties: false
@@ -376,6 +383,51 @@ properties:
           omega: {type: number, exclusiveMinimum: 0, description: "width of P(Sigma) [a m g], > 0"}
           beta_f: {type: number, minimum: 0, description: "beta_f [(a m g)-1], >= 0"}
           beta_j: {type: number, minimum: 0, description: "beta_j [(a m g)-1], >= 0"}
+  sensitivity:
+    type: object
+    additionalProperties: false
+    description: "what the paper leaves open, measured (docs/paper.md): each choice's values, one variant at a time around this config, each variant's P_1/2 from its own adaptive scan; run with the target `sensitivity`"
+    required: [choices]
+    properties:
+      seeds:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: integer, minimum: 0}
+        description: "packings each variant is scanned on (default scan.seeds); a variant that changes the packing rains its own with these seeds, the others start from the main workflow's"
+      scan:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: "the variants' scans: keys of the scan section over the config's own (n_pulses, half_width, max_rounds, ...)"
+        properties:
+          P_DEM: {type: array, minItems: 2, maxItems: 2, items: {type: number, exclusiveMinimum: 0}}
+          width: {type: array, minItems: 2, maxItems: 2, items: {type: number, exclusiveMinimum: 0}}
+          resolution: {type: number, exclusiveMinimum: 0}
+          n_pulses: {type: integer, minimum: 1}
+          half_width: {type: number, exclusiveMinimum: 0}
+          max_rounds: {type: integer, minimum: 1, maximum: 100}
+          level: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+      choices:
+        type: object
+        minProperties: 1
+        propertyNames: {pattern: "^[A-Za-z0-9_]+$"}
+        description: "choice name (letters, digits, _) -> its label and values"
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [values]
+          properties:
+            label: {type: string, description: "what the choice is, for the figure and table"}
+            values:
+              type: object
+              minProperties: 1
+              propertyNames: {pattern: "^[A-Za-z0-9_.]+$"}
+              description: "value name (letters, digits, _ and .) -> patch: dotted config keys and what they become"
+              additionalProperties:
+                type: object
+                minProperties: 1
+                propertyNames: {pattern: "^(dem|packing|pulses)\\.[A-Za-z0-9_.]+$"}
   tradeoff:
     type: object
     additionalProperties: false

@@ -27,7 +27,9 @@ KINDS = {
     "sweep": (("phi_step", "branch", "V_norm_mean"), "a sweep summary (results/pulses/sweep/seed<k>_summary.nc)"),
     "rest": (("x_rest", "stress", "radius", "n_contacts"), "the rest states of a series (*_rest.nc)"),
     "maps": (("Pi", "sigma", "unjammed"), "the pressure maps of a series (results/stress/maps/...)"),
-    "scan chain": (("P_DEM", "unjammed"), "a chain of the threshold scan (results/scan/<pass>/P<amplitude>/...)"),
+    "scan chain": (("P_DEM", "unjammed"), "a chain of the threshold scan (results/scan/round<r>/P<amplitude>/...)"),
+    "scan threshold": (("P_half", "pulses_after", "cpu_s_after"), "the result of a threshold scan "
+                                                                  "(results/scan/threshold.nc)"),
     "state or rest": (None, "a saved state (a packing, *_last.nc) or the rest states of a series (*_rest.nc)"),
     "movie slab": (("y", "z", "radius", "force_on", "displacement", "speed"),
                    "the slab of Movie 3 (results/movies/data/slab_seed<k>.nc)"),
@@ -63,17 +65,20 @@ def _describe(ds: xr.Dataset) -> str:
 
 def check_scene(ds: xr.Dataset, path, dem: dict) -> None:
     """Refuse a file of another scene than ``dem`` (the config's section): its recorded grains, box,
-    contact law and focus (schema defaults filled on both sides) and its number of grains."""
+    contact law and focus (schema defaults filled on both sides) and its number of grains. A packing
+    (a file made without pulses) never felt the focused force, so its focus is not compared: one packing
+    serves every placement and law of the force."""
     wanted = schema.with_defaults(dem, "dem")
     if "grain" in ds.sizes and ds.sizes["grain"] != wanted["grains"]["n"]:
         raise FileError(f"{path}: holds {ds.sizes['grain']} grains, the config's scene dem.grains.n = "
                         f"{wanted['grains']['n']}; expected a file made with this config")
     try:
-        recorded = json.loads(ds.attrs["params"])["dem"]
+        params = json.loads(ds.attrs["params"])
+        recorded = params["dem"]
     except (KeyError, ValueError, TypeError):
         return            # made outside the workflow: only its size can be compared
     recorded = schema.with_defaults(recorded, "dem")
-    for part in SCENE:
+    for part in SCENE if "pulses" in params else tuple(p for p in SCENE if p != "focus"):
         for key in sorted(set(wanted[part]) | set(recorded[part])):
             mine, theirs = wanted[part].get(key), recorded[part].get(key)
             if mine != theirs:

@@ -17,7 +17,8 @@ pulses     pulses/                                                    the pulse 
                                                                       rest records and checkpoints
 tradeoff   tradeoff/                                                  the speed/accuracy study
 figures    figures/                                                   one builder per figure
-entry      config, resources, export, inputs, stages, cli, __main__   validation, scheduler requests, the
+entry      config, variants, resources, export, inputs, stages, cli,  validation and the sensitivity study's
+           __main__                                                   variants, scheduler requests, the
                                                                       viewers' export, the checks of input
                                                                       files, the stage table and the
                                                                       command line
@@ -34,7 +35,7 @@ LAYERS = (
     ("pulses", ("pulses",)),
     ("tradeoff", ("tradeoff",)),
     ("figures", ("figures",)),
-    ("entry", ("config", "resources", "export", "inputs", "publish", "stages", "cli", "__main__")),
+    ("entry", ("config", "variants", "resources", "export", "inputs", "publish", "stages", "cli", "__main__")),
 )
 
 

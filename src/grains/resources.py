@@ -32,7 +32,7 @@ SAFETY_MEM = 2.0
 
 def pulses_per_job(config: dict, stage: str) -> int:
     """Pulses one job of a stage runs: single 1, series series.n_pulses, sweep n_per_step per step of
-    its sweep.cycles cycles, a chain of the scan's pass ``bracket`` or ``refine`` its n_pulses."""
+    its sweep.cycles cycles, a chain of the threshold scan (``scan``) its n_pulses."""
     if stage == "single":
         return 1
     if stage == "series":
@@ -40,9 +40,9 @@ def pulses_per_job(config: dict, stage: str) -> int:
     if stage == "sweep":
         sweep = config["sweep"]
         return sweep["n_per_step"] * len(sweep_amplitudes(sweep["P_DEM"], sweep.get("cycles", 1))[0])
-    if stage in ("bracket", "refine"):   # a chain of the threshold scan's pass
-        return config["scan"][stage]["n_pulses"]
-    raise ValueError(f"stage = {stage!r}: must be one of 'single', 'series', 'sweep', 'bracket', 'refine'")
+    if stage == "scan":   # a chain of the threshold scan
+        return config["scan"]["n_pulses"]
+    raise ValueError(f"stage = {stage!r}: must be one of 'single', 'series', 'sweep', 'scan'")
 
 
 def grain_steps(config: dict, stage: str) -> float:
@@ -83,10 +83,10 @@ def dem_job(config: dict, stage: str) -> dict:
 
 def chain_pulses(config: dict, stage: str) -> int:
     """Pulses in a row on the longest path through the jobs of a chain stage: a series', a sweep's or a
-    single pulse's own; the scan's coarse chain then a fine one (the checkpoint between them picks the
-    fine amplitudes), or 0 where the config has no scan."""
+    single pulse's own; the scan's chain of every round, one after the other (each round's design, a
+    checkpoint, waits for the round before it), or 0 where the config has no scan."""
     if stage == "scan":
-        return sum(pulses_per_job(config, p) for p in ("bracket", "refine")) if "scan" in config else 0
+        return pulses_per_job(config, "scan") * config["scan"]["max_rounds"] if "scan" in config else 0
     return pulses_per_job(config, stage)
 
 

@@ -92,21 +92,20 @@ def _scan(config):
 
 
 def _scan_case(config, o):
-    """{"P_DEM", "n_pulses"} of one chain of the scan: a bracket amplitude by its name, a refine one any P > 0."""
+    """{"P_DEM", "n_pulses", "scan_round"} of one chain of the scan: any amplitude of its range, any round
+    up to scan.max_rounds (the round's design, a checkpoint, names the amplitudes it runs)."""
     scan = _scan(config)
-    step = _entry({p: p for p in ("bracket", "refine")}, "the scan's passes", "--scan_pass", o["scan_pass"])
-    if step == "bracket":
-        P = _entry({paths.amplitude_name(p): p for p in scan["bracket"]["P_DEM"]}, "scan.bracket.P_DEM", "--amplitude",
-                   o["amplitude"])
-    else:
-        try:
-            P = float(o["amplitude"])
-        except (TypeError, ValueError):
-            P = float("nan")
-        if not P > 0:
-            raise ConfigError(f"--amplitude {o['amplitude']!r}: must be a number > 0 (an amplitude of the fine pass)")
-    n_pulses = scan["bracket"]["n_pulses"] if step == "bracket" else scan["refine"]["n_pulses"]
-    return {"P_DEM": float(P), "n_pulses": int(n_pulses), "scan_pass": step}
+    low, high = scan["P_DEM"]
+    try:
+        P, r = float(o["amplitude"]), int(o["scan_round"])
+    except (TypeError, ValueError):
+        P, r = float("nan"), -1
+    if not low <= P <= high:
+        raise ConfigError(f"--amplitude {o['amplitude']!r}: must be a number in scan.P_DEM = [{low:g}, {high:g}]")
+    if not 0 <= r < scan["max_rounds"]:
+        raise ConfigError(f"--scan_round {o['scan_round']!r}: must be an integer in [0, scan.max_rounds = "
+                          f"{scan['max_rounds']})")
+    return {"P_DEM": P, "n_pulses": int(scan["n_pulses"]), "scan_round": r}
 
 
 def _setting(config, o):
@@ -117,6 +116,18 @@ def _setting(config, o):
                           "1,000-grain scene's: snakemake --cores 2 --configfile config/small.yaml tradeoff)")
     _entry(knobs.settings(config["tradeoff"]), "the settings of tradeoff.knobs", "--setting", o["setting"])
     return {"setting": knobs.setting_config(config, o["setting"]), "label": knobs.label(config, o["setting"])}
+
+
+def _sensitivity(config, o):
+    """The rows of the sensitivity study (the config's own first) and the width its scans ask for."""
+    from grains import variants
+
+    if "sensitivity" not in config:
+        raise ConfigError("the config has no sensitivity section; expected one for the sensitivity study "
+                          "(config/config.yaml's: snakemake --cores 2 sensitivity)")
+    names = [variants.BASE, *variants.variants(config)]
+    return {"labels": [variants.label(config, v) for v in names],
+            "half_width": {**config["scan"], **config["sensitivity"]["scan"]}["half_width"]}
 
 
 # the rest states and summaries of the series of the three regimes of Fig. 7 (grains.analysis.series.REGIMES)
@@ -145,12 +156,14 @@ STAGES = {s.name: s for s in (
           ("seed",), dem=True, resumable=True),
     Stage("scan-chain", "a short chain of pulses at one amplitude of the threshold scan", ("packing",), ("chain",),
           "grains.stages:_scan_chain", lambda c, o: {"dem": c["dem"], "pulses": c["pulses"], "case": _scan_case(c, o)},
-          ("scan_pass", "amplitude", "seed"), dem=True, resumable=True, default_run="scan"),
-    Stage("scan-bracket", "the threshold scan's coarse pass and the amplitudes of its fine pass", ("chains+",),
-          ("bracket",), "grains.stages:_scan_bracket",
-          lambda c, o: {"refine": _scan(c)["refine"], "level": _scan(c)["level"]}, default_run="scan"),
-    Stage("scan-threshold", "phi(P_DEM) and P_1/2 of the threshold scan", ("chains+",), ("threshold",),
-          "grains.stages:_scan_threshold", lambda c, o: {"level": _scan(c)["level"]}, default_run="scan"),
+          ("scan_round", "amplitude", "seed"), dem=True, resumable=True, default_run="scan"),
+    Stage("scan-design", "a round of the adaptive threshold scan: the threshold so far, the next amplitudes or the stop",
+          ("chains*",), ("design",), "grains.stages:_scan_design",
+          lambda c, o: {"scan": _scan(c), "scan_round": int(o["scan_round"])}, ("scan_round",), default_run="scan"),
+    Stage("scan-threshold", "phi(P_DEM) and P_1/2 of the threshold scan, and its trace round by round", ("chains+",),
+          ("threshold",), "grains.stages:_scan_threshold", lambda c, o: {"scan": _scan(c)}, default_run="scan"),
+    Stage("sensitivity", "P_1/2 of every variant of the sensitivity study beside the config's own", ("thresholds+",),
+          ("sensitivity",), "grains.stages:_sensitivity_table", _sensitivity, default_run=False),
     Stage("publish", "the default run's figures and small datasets, copied with their provenance",
           ("files+",), ("provenance",), "grains.stages:_publish",
           lambda c, o: {"config": c, "codes": run_codes(c), "folder": c["publish"]["folder"]},
@@ -263,6 +276,8 @@ FIGURES = {f.name: f for f in (
            "grains.figures.fig_scan:build", ("scan",), default_run="scan"),
     Figure("fig_resolution", "<C> and sd(dPi) by outcome against the coarse-graining width, per definition of Pi",
            "grains.figures.fig_resolution:build", ("resolution",)),
+    Figure("fig_sensitivity", "P_1/2 of each open modelling choice's values, beside the config's own and the paper's",
+           "grains.figures.fig_sensitivity:build", ("sensitivity",), "Sensitivity", default_run=False),
     Figure("fig_tradeoff", "speed against accuracy: cost and error of each knob",
            "grains.figures.fig_tradeoff:build", ("table", "statistics"), "Trade-off", default_run=False),
 )}
@@ -295,8 +310,8 @@ def _function(target: str):
 
 def gather(names, get) -> dict:
     """Input files by name from ``get(name)``, for the input names of a stage or figure: a name ending
-    in ``+`` is a list of files (its key drops the ``+``)."""
-    return {n.rstrip("+"): list(get(n.rstrip("+"))) if n.endswith("+") else get(n) for n in names}
+    in ``+`` is a list of one or more files, in ``*`` of any number (its key drops the mark)."""
+    return {n.rstrip("+*"): list(get(n.rstrip("+*"))) if n.endswith(("+", "*")) else get(n) for n in names}
 
 
 def stage(name: str) -> Stage:
@@ -430,20 +445,27 @@ def _scan_chain(inp, p, o):
 
     summary = series_stage(inputs.read(inp["packing"], "state", p["dem"]), p["dem"], p["pulses"], p["case"],
                            threads=o.get("threads", 1), checkpoint=o.get("checkpoint"))[0]
-    summary.attrs.update(title="Threshold scan: one chain of pulses", scan_pass=p["case"]["scan_pass"])
+    summary.attrs.update(title="Threshold scan: one chain of pulses", scan_round=p["case"]["scan_round"])
     return summary
 
 
-def _scan_bracket(inp, p, o):
+def _scan_design(inp, p, o):
     from grains.analysis import scan
 
-    return scan.bracket_stage([inputs.read(f, "scan chain") for f in inp["chains"]], p["refine"], p["level"])
+    return scan.design_stage([inputs.read(f, "scan chain") for f in inp["chains"]], p["scan"], p["scan_round"])
 
 
 def _scan_threshold(inp, p, o):
     from grains.analysis import scan
 
-    return scan.threshold_stage([inputs.read(f, "scan chain") for f in inp["chains"]], p["level"])
+    return scan.threshold_stage([inputs.read(f, "scan chain") for f in inp["chains"]], p["scan"])
+
+
+def _sensitivity_table(inp, p, o):
+    from grains.analysis.sensitivity import sensitivity_stage
+
+    return sensitivity_stage([inputs.read(f, "scan threshold") for f in inp["thresholds"]], p["labels"],
+                             p["half_width"])
 
 
 def _publish(inp, p, o):

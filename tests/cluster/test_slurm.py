@@ -67,8 +67,9 @@ def test_tiny_config_through_slurm_equals_the_local_run(slurm_conf, tiny, tmp_pa
     jobs = planned(snakemake(repo, *profile, "-n", env=env))
     snakemake(repo, *profile, env=env, timeout=1200)
     jobs.pop("all")  # the target rule has no action: Snakemake does it locally, nothing to submit
-    # the dry run cannot plan the scan's fine chains: the checkpoint scan_bracket picks them when it runs
-    jobs["run_scan_chain"] += len(list((repo / "results" / "scan" / "refine").rglob("*.nc")))
+    # the dry run plans the scan's first design only: each round's checkpoint picks its chains when it runs
+    jobs["run_scan_chain"] += len(list((repo / "results" / "scan").glob("round*/P*/seed*.nc")))
+    jobs["scan_design"] = len(list((repo / "results" / "scan" / "design").glob("round*.nc")))
     assert sacct_rules(env) == Counter(jobs)
 
     made = sorted(p.relative_to(repo) for p in (repo / "results").rglob("*.nc"))

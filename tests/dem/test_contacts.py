@@ -1,5 +1,6 @@
 """The contact law against closed forms (Sec. II.D; MFiX DEM01-05 and LAMMPS analytic checks)."""
 
+import dataclasses
 import math
 
 import numpy as np
@@ -7,6 +8,7 @@ import pytest
 
 from grains.dem import forces
 from grains.dem.contacts import contact_force
+from grains.dem.integrate import Simulation
 from grains.dem.kernel_state import Law
 from grains.dem.params import ContactParams
 from grains.dem.scenes import head_on, scene
@@ -14,6 +16,8 @@ from tests.helpers import pair_overlap, through_contact
 
 E = 0.86
 K_N = 1.0e4
+# the normal of each wall (grains.dem.walls.NAMES), pointing into the box
+WALL_NORMALS = np.array([[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]], float)
 
 
 @pytest.mark.parametrize("r_i, r_j", [(0.5, 0.5), (0.4, 0.6), (0.4, 0.4), (0.6, 0.45)])
@@ -60,17 +64,26 @@ def test_wall_bounce_heights_follow_e_squared(radius):
         assert h == pytest.approx(radius + E ** (2 * k) * (h0 - radius), rel=1.5e-2)
 
 
-def test_sliding_grain_starts_rolling_at_5_7_of_its_speed():
-    """MFiX DEM04: a grain sliding on the floor decelerates at mu g until t_s = 2 u0 / (7 mu g),
-    then rolls at u = 5/7 u0 with omega = u / r. 1 % (the tangential spring rings after sticking
-    with an amplitude of ~mu g / omega_t ~ 1e-3 u0)."""
-    mu, u0, r = 0.1, 1.0, 0.5
-    z_rest = r - (2 * r) ** 3 / K_N                    # resting overlap m g / k_n
-    sim = scene([[-8, 0, z_rest]], [r], v=[[u0, 0, 0]], contact=ContactParams(k_n=K_N, e=E, mu=mu))
+def _sliding_on_the_floor(u0, r, contact):
+    """A grain of radius r [d] resting on the floor at its static overlap m g / k_n, sliding along x at
+    u0 [sqrt(g d)] without spin."""
+    z_rest = r - (2 * r) ** 3 / K_N
+    return scene([[-8, 0, z_rest]], [r], v=[[u0, 0, 0]], contact=contact)
+
+
+@pytest.mark.parametrize("mu, mu_wall", [(0.1, None), (0.5, 0.05), (0.02, 0.2)])
+def test_sliding_grain_starts_rolling_at_5_7_of_its_speed(mu, mu_wall):
+    """MFiX DEM04: a grain sliding on the floor decelerates at mu_w g until t_s = 2 u0 / (7 mu_w g),
+    then rolls at u = 5/7 u0 with omega = u / r; mu_w is the walls' friction dem.contact.mu_wall, the
+    grains' mu where that is null (the grains' mu plays no part otherwise). 1 % (the tangential spring
+    rings after sticking with an amplitude of ~mu_w g / omega_t ~ 1e-3 u0)."""
+    u0, r = 1.0, 0.5
+    mu_w = mu if mu_wall is None else mu_wall
+    sim = _sliding_on_the_floor(u0, r, ContactParams(k_n=K_N, e=E, mu=mu, mu_wall=mu_wall))
     dt = sim.params.numerics.dt
-    t_s = 2 * u0 / (7 * mu)
+    t_s = 2 * u0 / (7 * mu_w)
     sim.advance(int(round(0.5 * t_s / dt)))
-    assert sim.v[0, 0] == pytest.approx(u0 - mu * 0.5 * t_s, rel=1e-2)
+    assert sim.v[0, 0] == pytest.approx(u0 - mu_w * 0.5 * t_s, rel=1e-2)
     slip_end = None
     while sim.t < 1.5 * t_s:
         sim.advance(1)
@@ -81,6 +94,46 @@ def test_sliding_grain_starts_rolling_at_5_7_of_its_speed():
     u = sim.v[0, 0]
     assert u == pytest.approx(5 / 7 * u0, rel=1e-2)
     assert sim.w[0, 1] * r == pytest.approx(u, rel=1e-2)
+
+
+def test_a_grain_slides_on_a_frictionless_floor_at_constant_speed():
+    """mu_wall = 0 (the grains' mu = 0.5): the floor exerts no tangential force, so a grain sliding
+    without spin keeps its speed and gets no spin, exactly (the Coulomb cap is 0), over 4 sqrt(d/g)."""
+    u0 = 1.0
+    sim = _sliding_on_the_floor(u0, 0.5, ContactParams(k_n=K_N, e=E, mu=0.5, mu_wall=0.0))
+    sim.advance(8000)
+    assert sim.v[0, 0] == u0
+    assert not np.any(sim.w)
+
+
+def test_grain_contacts_keep_mu_where_the_walls_have_their_own(settled):
+    """mu = 0.3 between grains, mu_wall = 0.05 on the walls, in the test packing stirred by a focused
+    force of 40 m g: over 10 samples 100 steps apart, the largest |F_t| / |F_n| of the grain-grain
+    contacts is mu and that of the grain-wall contacts mu_wall, to rounding (1e-9): sliding contacts
+    of each kind sit on their own Coulomb cap (were the walls' friction to reach the pairs, or the
+    grains' the walls, one of the two would be off by a factor of 6)."""
+    contact = ContactParams(mu=0.3, mu_wall=0.05)
+    sim = Simulation(dataclasses.replace(settled.params, contact=contact), settled.state())
+    sim.F = 40.0
+    pair_ratio, wall_ratio = 0.0, 0.0
+    for _ in range(10):
+        sim.advance(100)
+        state = sim.state()
+        pair_ratio = max(pair_ratio, np.max(_coulomb_ratios(state.contact_force, sim.x[state.contact_i]
+                                                            - sim.x[state.contact_j])))
+        wall_ratio = max(wall_ratio, np.max(_coulomb_ratios(state.wall_force.reshape(-1, 3),
+                                                            np.tile(WALL_NORMALS, (sim.n, 1)))))
+    assert pair_ratio == pytest.approx(contact.mu, rel=1e-9)
+    assert wall_ratio == pytest.approx(contact.mu_wall, rel=1e-9)
+
+
+def _coulomb_ratios(force, normal) -> np.ndarray:
+    """|F_t| / |F_n| of contacts of forces force [m g] along the normals normal (not unit), 0 for
+    contacts without a normal force."""
+    n = normal / np.linalg.norm(normal, axis=1)[:, None]
+    f_n = np.einsum("ij,ij->i", force, n)
+    f_t = np.linalg.norm(force - f_n[:, None] * n, axis=1)
+    return np.divide(f_t, np.abs(f_n), out=np.zeros_like(f_t), where=f_n != 0)
 
 
 @pytest.mark.parametrize("vx, vz", [(1.0, 0.5), (2.0, 0.3)])
@@ -150,7 +203,8 @@ def test_a_contact_gets_the_same_result_in_any_place_of_a_batch():
     rows[forces.ETA] = rng.uniform(1.0, 10.0, forces.CHUNK)
     rows[forces.XI0:forces.XI2 + 1] = rng.normal(0.0, 1e-3, (3, forces.CHUNK))
     c = ContactParams(k_n=K_N, e=E, mu=0.3)
-    law = Law(dt=5.0e-4, k_n=c.k_n, k_t=c.k_tangential, damping_t=c.damping_t, mu=c.mu, max_overlap=0.25)
+    law = Law(dt=5.0e-4, k_n=c.k_n, k_t=c.k_tangential, damping_t=c.damping_t, mu=c.mu, mu_wall=c.mu,
+              max_overlap=0.25)
     alone = []
     for k in range(forces.CHUNK):
         one = np.zeros_like(full)

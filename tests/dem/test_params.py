@@ -5,7 +5,7 @@ import pytest
 
 from grains.dem.integrate import Simulation
 from grains.dem.params import (BoxParams, ContactParams, DEMParams, GrainParams, NumericsParams,
-                               shortest_collision)
+                               PackingParams, shortest_collision)
 from grains.dem.state import GrainState
 from grains.errors import ConfigError
 
@@ -61,3 +61,44 @@ def test_grain_outside_the_box_and_bad_thread_counts_are_refused():
         Simulation(params, GrainState.at_rest([[0.0, 0.0, 5.0]], [0.5]))
     with pytest.raises(ConfigError, match=r"threads = 0: must be an integer in \[1, "):
         Simulation(params, GrainState.at_rest([[0.0, 0.0, 1.0]], [0.5]), threads=0)
+
+
+@pytest.mark.parametrize("dem, pattern", [
+    ({"focus": {"z0": -1.0}}, r"dem.focus.z0 = -1.0: must be >= 0"),
+    ({"focus": {"z0": 50.0}}, r"dem.focus.z0 = 50.0: must be below the top wall, dem.box.L_z = 50"),
+    ({"focus": {"z0": 12.0}, "box": {"L_z": 10.0}, "grains": {"n": 100}},
+     r"dem.focus.z0 = 12.0: must be below the top wall, dem.box.L_z = 10"),
+    ({"focus": {"size_exponent": 3.5}}, r"dem.focus.size_exponent = 3.5: must be in \[0, 3\]"),
+    ({"focus": {"size_exponent": -0.5}}, r"dem.focus.size_exponent = -0.5: must be in \[0, 3\]"),
+    ({"contact": {"mu_wall": -0.1}}, r"dem.contact.mu_wall = -0.1: must be >= 0"),
+    ({"contact": {"mu_wall": "0.2"}}, r"dem.contact.mu_wall = '0.2': must be a finite number"),
+])
+def test_focus_and_wall_friction_out_of_range_are_refused(dem, pattern):
+    """Each refusal is one line naming the field and the value."""
+    with pytest.raises(ConfigError, match=pattern) as refused:
+        DEMParams.from_dict(dem)
+    assert "\n" not in str(refused.value)
+
+
+@pytest.mark.parametrize("packing, pattern", [
+    ({"fill": {"fraction": 0.5}}, r"packing.fill.fraction = 0.5: must be in \(0, 0.3\]"),
+    ({"fill": {"fraction": 0.0}}, r"packing.fill.fraction = 0.0: must be in \(0, 0.3\]"),
+    ({"fill": {"fractoin": 0.1}}, r"packing.fill: unknown keys \['fractoin'\]"),
+    ({"method": "pour"}, r"packing.method = 'pour': must be one of \['rain', 'fill'\]"),
+    ({"mu": -0.2}, r"packing.mu = -0.2: must be >= 0"),
+    ({"mu": float("inf")}, r"packing.mu = inf: must be a finite number"),
+])
+def test_packing_preparation_out_of_range_is_refused(packing, pattern):
+    """Each refusal is one line naming the field and the value."""
+    with pytest.raises(ConfigError, match=pattern) as refused:
+        PackingParams.from_dict(packing)
+    assert "\n" not in str(refused.value)
+
+
+def test_the_new_keys_default_to_the_papers_model():
+    """z0 = 0 and k = 0 (the force of Sec. II.D), the walls with the grains' friction, rainfall with the
+    run's friction."""
+    params = DEMParams.from_dict({})
+    assert (params.focus.z0, params.focus.size_exponent) == (0.0, 0.0)
+    assert params.contact.mu_wall is None and params.contact.wall_friction == params.contact.mu
+    assert PackingParams.from_dict({"rest": {}, "seeds": [1]}) == PackingParams(method="rain", mu=None)

@@ -32,15 +32,15 @@ LISTS = ("--configfile", "--configfiles", "--default-resources")
 EXPECTED = {
     "config/config.yaml": {"make_packing": 2, "run_single_pulse": 3, "run_pulse_series": 5,
                            "run_amplitude_sweep": 1, "make_stress_maps": 1, "make_hysteresis": 1,
-                           "run_scan_chain": 8, "scan_bracket": 1},
+                           "scan_design": 1},
     "config/small.yaml": {"make_packing": 3, "run_single_pulse": 3, "run_pulse_series": 8,
                           "run_amplitude_sweep": 3, "make_stress_maps": 1, "make_hysteresis": 1},
     "config/paper.yaml": {"make_packing": 2, "run_single_pulse": 3, "run_pulse_series": 5,
                           "run_amplitude_sweep": 1, "make_stress_maps": 1, "make_hysteresis": 1,
-                          "run_scan_chain": 8, "scan_bracket": 1},
+                          "scan_design": 1},
     "tests/tiny/config/config.yaml": {"make_packing": 1, "run_single_pulse": 2, "run_pulse_series": 2,
                                       "run_amplitude_sweep": 1, "make_stress_maps": 1, "make_hysteresis": 1,
-                                      "run_scan_chain": 3, "scan_bracket": 1},
+                                      "scan_design": 1},
 }
 PLANNED = {
     "series": re.compile(r"results/pulses/series/([\w-]+)/seed\d+_summary\.nc"),

@@ -10,6 +10,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 import xarray as xr
 
@@ -108,8 +109,8 @@ def test_another_packing_seed_runs_only_its_packing_its_sweep_and_what_pools_the
                           "make_force_chains": 1, "make_structure_auc": 1, "plot_fig6_chains": 1,
                           "plot_fig7_stats": 1, "make_resolution": 1, "plot_fig_resolution": 1,
                           "fit_model_to_dem": 1, "plot_fig_model_fit": 1,
-                          # the fine chains are planned once the rerun checkpoint has picked their amplitudes
-                          "run_scan_chain": 3, "scan_bracket": 1, "make_scan_threshold": 1, "plot_fig_scan": 1,
+                          # round 0's chain, then round 1's design: its chain is planned once the design reruns
+                          "run_scan_chain": 1, "scan_design": 1, "make_scan_threshold": 1, "plot_fig_scan": 1,
                           "run_movie_pulse": 1, "make_movie": 1, "publish_results": 1, "all": 1}),
 ])
 def test_a_changed_module_reruns_the_rules_that_execute_it(tiny, module, expected):
@@ -240,4 +241,28 @@ def test_a_failing_job_s_log_ends_with_the_one_line_the_cli_prints(tiny):
     last = log.strip().splitlines()[-1]
     assert "Error" in out and f"{junk.relative_to(tiny)}: not a readable netCDF-4 file" in last, out[-2000:]
     assert "Traceback" not in log
+    assert NOTHING in snakemake(tiny, "-n")
+
+
+def test_the_sensitivity_target_scans_every_variant_on_its_own_packings_where_it_needs_them(tiny):
+    """The tiny study (two choices, two values each): every variant's scan and the table, the k_t variants on
+    packings of their own, the T_on ones from the main packing; the table's first row is the main scan's;
+    a rerun does nothing, and the default target stays up to date."""
+    from grains import io
+
+    snakemake(tiny, "sensitivity")
+    table = io.read(tiny / "results" / "sensitivity" / "sensitivity.nc")
+    assert table.variant.values.tolist() == ["base", "tangential_stiffness-half", "tangential_stiffness-one",
+                                             "T_on-T1", "T_on-T0.2"]
+    main = io.read(tiny / "results" / "scan" / "threshold.nc")
+    np.testing.assert_array_equal(table.P_half[0], main.P_half)     # NaN where the tiny scan leaves it open
+    study = tiny / "results" / "sensitivity"
+    assert sorted(p.parent.parent.name for p in study.glob("*/packing/seed1.nc")) == [
+        "tangential_stiffness-half", "tangential_stiffness-one"]
+    for variant in table.variant.values[1:]:
+        assert (study / variant / "threshold.nc").is_file() and (study / variant / "design" / "round0.nc").is_file()
+    with io.read(study / "tangential_stiffness-half" / "packing" / "seed1.nc") as packing:
+        assert '"k_t":5000.0' in packing.attrs["params"].replace(" ", "")
+    assert (tiny / "results" / "figures" / "fig_sensitivity.png").stat().st_size > 1000
+    assert NOTHING in snakemake(tiny, "-n", "sensitivity")
     assert NOTHING in snakemake(tiny, "-n")

@@ -3,9 +3,11 @@
 # config is layered and validated in the Snakefile.
 import json
 
+from grains import config as grains_config
 from grains import paths as grains_paths
 from grains import resources as grains_resources
 from grains import stages as grains_stages
+from grains import variants as grains_variants
 from grains.tradeoff import knobs as tradeoff_knobs
 
 
@@ -159,30 +161,48 @@ def regime_resolution(regime):
 
 
 # ------------------------------------------------------------------ threshold scan (scan.smk)
-def scan_chains(scan_pass, amplitudes):
-    return expand(
-        "results/scan/{scan_pass}/P{amplitude}/seed{seed}.nc",
-        scan_pass=scan_pass,
-        amplitude=[grains_paths.amplitude_name(P) for P in amplitudes],
-        seed=config["scan"]["seeds"],
-    )
-
-
-def bracket_chains():
-    return scan_chains("bracket", config["scan"]["bracket"]["P_DEM"]) if "scan" in config else []
-
-
-def all_scan_chains(wildcards):
-    """The coarse chains and the fine ones, whose amplitudes the checkpoint scan_bracket picked."""
+def round_chains(design, folder, scan_round, **wildcards):
+    """The chains of one round of a scan under ``folder``, as the round's design (the checkpoint
+    ``design``: scan_design, or sensitivity_design with the variant's wildcards) names them; none once the
+    scan has stopped."""
     from grains import io
+    from grains.analysis import scan
 
-    with io.read(checkpoints.scan_bracket.get().output[0]) as ds:
-        fine = ds.refine_P_DEM.values.tolist()
-    return bracket_chains() + scan_chains("refine", fine)
+    with io.read(design.get(scan_round=str(scan_round), **wildcards).output[0]) as ds:
+        amplitudes = scan.round_amplitudes(ds)
+    return [
+        f"{folder}/round{scan_round}/P{grains_paths.amplitude_name(P)}/seed{s}.nc"
+        for s, P in amplitudes.items()
+    ]
+
+
+def chains_before(design, folder, scan_round, **wildcards):
+    """The chains of the rounds before ``scan_round``, the inputs of its design."""
+    return [f for r in range(int(scan_round)) for f in round_chains(design, folder, r, **wildcards)]
+
+
+def every_chain(design, folder, max_rounds, **wildcards):
+    """Every chain of a scan: the rounds up to the first whose design stops it."""
+    files = []
+    for r in range(max_rounds + 1):
+        chains = round_chains(design, folder, r, **wildcards)
+        if not chains:
+            return files
+        files += chains
+    return files
 
 
 def scan_job(key):
-    return lambda wildcards: dem_job(wildcards.scan_pass)[key]
+    """A request of a chain of the scan, evaluated per job (a config without a scan section has none)."""
+    return lambda wildcards: dem_job("scan")[key]
+
+
+def scan_chains_before(wildcards):
+    return chains_before(checkpoints.scan_design, "results/scan", wildcards.scan_round)
+
+
+def all_scan_chains(wildcards):
+    return every_chain(checkpoints.scan_design, "results/scan", config["scan"]["max_rounds"])
 
 
 # ------------------------------------------------------------------ speed/accuracy study (tradeoff.smk)
@@ -228,3 +248,54 @@ def tradeoff_job(stage, key):
 def tradeoff_packing_of(wildcards):
     setting = tradeoff_knobs.packing_setting(wildcards.setting, config["tradeoff"])
     return f"results/tradeoff/packing/{setting}.nc"
+
+
+# ------------------------------------------------------------------ sensitivity study (sensitivity.smk)
+def variant_config(wildcards):
+    """The validated configuration of the job's variant (grains.variants)."""
+    return grains_config.variant_config(config, wildcards.variant)
+
+
+def variant_settings(name):
+    """stage_settings of stage ``name`` run with the configuration of the job's variant."""
+    stage = grains_stages.stage(name)
+    return lambda wildcards: canonical(
+        stage.params(variant_config(wildcards), **{k: v for k, v in wildcards.items() if k != "variant"})
+    )
+
+
+def variant_job(stage, key):
+    """A scheduler request of a DEM job of the variant (its own scene: a taller pile asks for more)."""
+    return lambda wildcards: grains_resources.dem_job(variant_config(wildcards), stage)[key]
+
+
+def variant_packing(wildcards):
+    """The variant's own packing where its patch reaches the packing, else the main workflow's."""
+    _, _, patch = grains_variants.variants(config)[wildcards.variant]
+    if grains_variants.changes_packing(patch):
+        return f"results/sensitivity/{wildcards.variant}/packing/seed{wildcards.seed}.nc"
+    return f"results/packing/seed{wildcards.seed}.nc"
+
+
+def variant_chains_before(wildcards):
+    return chains_before(
+        checkpoints.sensitivity_design,
+        f"results/sensitivity/{wildcards.variant}",
+        wildcards.scan_round,
+        variant=wildcards.variant,
+    )
+
+
+def all_variant_chains(wildcards):
+    return every_chain(
+        checkpoints.sensitivity_design,
+        f"results/sensitivity/{wildcards.variant}",
+        variant_config(wildcards)["scan"]["max_rounds"],
+        variant=wildcards.variant,
+    )
+
+
+def sensitivity_thresholds():
+    """The main scan's threshold (the config's own value of every choice), then every variant's."""
+    names = grains_variants.variants(config) if "sensitivity" in config else {}
+    return ["results/scan/threshold.nc"] + [f"results/sensitivity/{v}/threshold.nc" for v in names]

@@ -1,6 +1,6 @@
 # Stage 6: one plot rule per figure of the table grains.stages.FIGURES (builder, inputs, caption),
 # made in one loop; FIGURE_INPUTS says which files each figure's inputs are. Each figure reads only
-# the small datasets it draws and writes PDF + PNG; fig_tradeoff is on demand (tradeoff.smk),
+# the small datasets it draws and writes PDF + PNG; fig_tradeoff and fig_sensitivity are on demand,
 # fig_scan made where the config has a scan section.
 
 FIGURE_INPUTS = {
@@ -33,6 +33,7 @@ FIGURE_INPUTS = {
     },
     "fig_model_fit": {"fit": "results/model/dem_fit.nc"},
     "fig_scan": {"scan": "results/scan/threshold.nc"},
+    "fig_sensitivity": {"sensitivity": "results/sensitivity/sensitivity.nc"},
     "fig_tradeoff": {
         "table": "results/tradeoff/tradeoff.nc",
         "statistics": "results/tradeoff/pulse_statistics.nc",

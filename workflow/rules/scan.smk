@@ -1,21 +1,23 @@
-# The threshold scan (grains.analysis.scan): short chains of pulses from each packing at rest on a coarse
-# bracket of amplitudes, a checkpoint that picks the fine pass's amplitudes inside it, then phi(P_DEM)
-# and P_1/2 pooled over both passes. Off unless the config has a scan section; the scene's series and
-# single pulses name their amplitudes in the config, chosen from this scan's result (README).
+# The threshold scan (grains.analysis.scan, grains.analysis.adaptive): rounds of short chains of pulses, one
+# from each packing at rest per round, side by side. The checkpoint of round r reads the chains of the
+# rounds before it and names this round's amplitudes (where P_1/2's expected posterior variance falls
+# most) or stops the scan; then phi(P_DEM), P_1/2 and the trace round by round. Off unless the config has
+# a scan section; the scene's series and single pulses name their amplitudes in the config, chosen from
+# this scan's result (README).
 
 
 rule run_scan_chain:
-    """scan.<pass>.n_pulses pulses at one amplitude of the threshold scan, from the packing at rest."""
+    """scan.n_pulses pulses at one amplitude of a round of the threshold scan, from the packing at rest."""
     input:
         packing=packing_file,
     output:
-        chain="results/scan/{scan_pass}/P{amplitude}/seed{seed}.nc",
+        chain="results/scan/round{scan_round}/P{amplitude}/seed{seed}.nc",
     log:
-        "results/logs/run_scan_chain/{scan_pass}_P{amplitude}_seed{seed}.log",
+        "results/logs/run_scan_chain/round{scan_round}_P{amplitude}_seed{seed}.log",
     benchmark:
-        "results/benchmarks/run_scan_chain/{scan_pass}_P{amplitude}_seed{seed}.tsv"
+        "results/benchmarks/run_scan_chain/round{scan_round}_P{amplitude}_seed{seed}.tsv"
     wildcard_constraints:
-        scan_pass="bracket|refine",
+        scan_round=r"\d+",
         amplitude=r"\d+(\.\d+)?",
     priority: PRIORITY["scan"]
     threads: config["execution"]["dem_threads"]
@@ -30,30 +32,33 @@ rule run_scan_chain:
         "../scripts/stage.py"
 
 
-checkpoint scan_bracket:
-    """The coarse pass pooled over packings, and the amplitudes of the fine pass inside its bracket."""
+checkpoint scan_design:
+    """Round r of the scan: the threshold from the rounds before it, and this round's amplitudes or the stop."""
     input:
-        chains=bracket_chains(),
+        chains=scan_chains_before,
     output:
-        "results/scan/bracket.nc",
+        "results/scan/design/round{scan_round}.nc",
     log:
-        "results/logs/scan_bracket/bracket.log",
+        "results/logs/scan_design/round{scan_round}.log",
     benchmark:
-        "results/benchmarks/scan_bracket/bracket.tsv"
+        "results/benchmarks/scan_design/round{scan_round}.tsv"
+    wildcard_constraints:
+        scan_round=r"\d+",
+    priority: PRIORITY["scan"]
     threads: 1
     resources:
         mem_mb=LIGHT_JOB["mem_mb"],
         runtime=LIGHT_JOB["runtime"],
     params:
-        stage="scan-bracket",
-        settings=stage_settings("scan-bracket"),
-        code=stage_code("scan-bracket"),
+        stage="scan-design",
+        settings=stage_settings("scan-design"),
+        code=stage_code("scan-design"),
     script:
         "../scripts/stage.py"
 
 
 rule make_scan_threshold:
-    """phi(P_DEM) with Wilson intervals and P_1/2 with its profile interval, both passes pooled."""
+    """phi(P_DEM) with Wilson intervals, P_1/2 with its profile interval, and the trace round by round."""
     input:
         chains=all_scan_chains,
     output:

@@ -325,8 +325,9 @@ def body_and_walls(i, grains, walls, law, body):
     """Force and torque on grain i from its body forces, then walls 0-5: (f0, f1, f2, t0, t1, t2)
     [m g], [m g d].
 
-    Runs the contact law of each touching wall: updates its spring wxi (row 6 i + k) and its force
-    wf in place. Flags status[i] on a wall overlap beyond max_overlap x the radius.
+    Runs the contact law of each touching wall, with the walls' friction law.mu_wall: updates its
+    spring wxi (row 6 i + k) and its force wf in place. Flags status[i] on a wall overlap beyond
+    max_overlap x the radius.
     """
     x = grains.x
     v = grains.v
@@ -336,15 +337,15 @@ def body_and_walls(i, grains, walls, law, body):
     xi0 = x[i, 0]
     xi1 = x[i, 1]
     xi2 = x[i, 2]
+    ri = grains.r[i]
     f0 = 0.0
     f1 = 0.0
     f2 = weight(grains.m[i], body.gravity)
     if body.F != 0.0:
-        f2 += focused_force(xi0, xi1, xi2, body.F, body.sx, body.sy, body.sz)
+        f2 += focused_force(xi0, xi1, xi2, 2.0 * ri, body)
     t0 = 0.0
     t1 = 0.0
     t2 = 0.0
-    ri = grains.r[i]
     mask = walls.wmask[i]
     for k in range(N_WALLS):
         axis = k >> 1
@@ -361,7 +362,7 @@ def body_and_walls(i, grains, walls, law, body):
             _, g0, g1, g2, c0, c1, c2, wxi[q, 0], wxi[q, 1], wxi[q, 2] = contact_force(
                 wxi[q, 0], wxi[q, 1], wxi[q, 2], n0, n1, n2, delta, gap, 0.0, v[i, 0], v[i, 1], v[i, 2],
                 w[i, 0], w[i, 1], w[i, 2], 0.0, 0.0, 0.0, law.dt, law.k_n, eta_n, law.k_t,
-                law.damping_t * eta_n, law.mu)
+                law.damping_t * eta_n, law.mu_wall)
             wf[q, 0] = g0
             wf[q, 1] = g1
             wf[q, 2] = g2

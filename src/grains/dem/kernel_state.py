@@ -114,8 +114,8 @@ class Law(NamedTuple):
     """The contact law's constants (grains.dem.contacts) and the time step.
 
     dt [sqrt(d/g)]; k_n, k_t [m g / d] normal and tangential stiffness; damping_t [1] tangential
-    dashpot as a fraction of the normal one; mu [1] Coulomb friction; max_overlap [1] the overlap
-    guard, as a fraction of the smaller radius.
+    dashpot as a fraction of the normal one; mu, mu_wall [1] Coulomb friction of the grain-grain and
+    the grain-wall contacts; max_overlap [1] the overlap guard, as a fraction of the smaller radius.
     """
 
     dt: float
@@ -123,6 +123,7 @@ class Law(NamedTuple):
     k_t: float
     damping_t: float
     mu: float
+    mu_wall: float
     max_overlap: float
 
     @classmethod
@@ -130,13 +131,14 @@ class Law(NamedTuple):
         """The law of a run's parameters."""
         c, nm = params.contact, params.numerics
         return cls(dt=float(nm.dt), k_n=float(c.k_n), k_t=float(c.k_tangential), damping_t=float(c.damping_t),
-                   mu=float(c.mu), max_overlap=float(nm.max_overlap))
+                   mu=float(c.mu), mu_wall=c.wall_friction, max_overlap=float(nm.max_overlap))
 
 
 class Body(NamedTuple):
     """The body forces' constants (grains.dem.body_forces).
 
-    gravity [g] along -z; F [m g] focused force amplitude (0: off); sx, sy, sz [d] its widths.
+    gravity [g] along -z; F [m g] focused force amplitude (0: off); sx, sy, sz [d] its widths;
+    z0 [d] the height of its focus; k [1] the exponent of its grain-size dependence (D/d)^k.
     """
 
     gravity: float
@@ -144,13 +146,15 @@ class Body(NamedTuple):
     sx: float
     sy: float
     sz: float
+    z0: float
+    k: float
 
     @classmethod
     def of(cls, params: DEMParams, F: float) -> Body:
         """The body forces of a run's parameters, with the focused force amplitude F [m g]."""
         fc = params.focus
         return cls(gravity=float(params.numerics.gravity), F=float(F), sx=float(fc.sigma_x),
-                   sy=float(fc.sigma_y), sz=float(fc.sigma_z))
+                   sy=float(fc.sigma_y), sz=float(fc.sigma_z), z0=float(fc.z0), k=float(fc.size_exponent))
 
 
 def _shares_its_arrays(bundle, args, alias_map, arg_aliases):

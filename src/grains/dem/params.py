@@ -35,7 +35,9 @@ class ContactParams:
     k_n [m g / d] normal stiffness; e [1] restitution, in (0, 1]; mu [1] Coulomb friction;
     k_t [m g / d] tangential stiffness, 2/7 k_n when None (equal normal and tangential
     oscillation frequencies of a solid sphere); damping_t [1] tangential dashpot as a fraction
-    of the normal one of the same contact (LAMMPS gran/hooke/history uses 1/2).
+    of the normal one of the same contact (LAMMPS gran/hooke/history uses 1/2); mu_wall [1]
+    Coulomb friction of the grain-wall contacts, mu when None (the cell's walls need not be of
+    the grains' material).
     """
 
     k_n: float = 1.0e4
@@ -43,6 +45,7 @@ class ContactParams:
     mu: float = 0.1
     k_t: float | None = None
     damping_t: float = 0.5
+    mu_wall: float | None = None
 
     def __post_init__(self):
         _require(_number("dem.contact.k_n", self.k_n) > 0, "dem.contact.k_n", self.k_n, "> 0")
@@ -52,11 +55,19 @@ class ContactParams:
             _require(_number("dem.contact.k_t", self.k_t) > 0, "dem.contact.k_t", self.k_t, "> 0 (or null)")
         _require(_number("dem.contact.damping_t", self.damping_t) >= 0, "dem.contact.damping_t",
                  self.damping_t, ">= 0")
+        if self.mu_wall is not None:
+            _require(_number("dem.contact.mu_wall", self.mu_wall) >= 0, "dem.contact.mu_wall", self.mu_wall,
+                     ">= 0 (or null)")
 
     @property
     def k_tangential(self) -> float:
         """k_t [m g / d]: the configured value, or 2/7 k_n."""
         return self.k_n * 2.0 / 7.0 if self.k_t is None else float(self.k_t)
+
+    @property
+    def wall_friction(self) -> float:
+        """Coulomb friction of the grain-wall contacts [1]: mu_wall, or mu."""
+        return float(self.mu if self.mu_wall is None else self.mu_wall)
 
     def normal_damping(self, m_eff: float) -> float:
         """eta_n = 2 beta sqrt(m_eff k_n) with which the damped spring, integrated exactly, rebounds
@@ -121,17 +132,27 @@ class BoxParams:
 
 @dataclass(frozen=True)
 class FocusedForce:
-    """The localized force of Sec. II.D, f = F exp(-x^2/2s_x^2 - y^2/2s_y^2 - z^2/2s_z^2) e_z on each
-    grain's centre, origin at the centre of the bottom wall. F [m g]; sigma [d]. P_DEM = sqrt(F)."""
+    """The localized force of Sec. II.D on the centre of each grain of diameter D,
+    f = F (D/d)^k exp(-x^2/2s_x^2 - y^2/2s_y^2 - (z - z0)^2/2s_z^2) e_z, origin at the centre of the
+    bottom wall. F [m g]; sigma [d]; z0 [d] height of the focus (the paper's: 0); size_exponent k
+    [1], in [0, 3]: 0 the same force on every grain (the paper's), 2 a force on the cross-section
+    (Sec. II.C's Pi_rad pi r^2), 3 one on the volume; a grain of the mean diameter gets F at the
+    focus whatever k. P_DEM = sqrt(F)."""
 
     sigma_x: float = 1.0
     sigma_y: float = 1.0
     sigma_z: float = 2.5
+    z0: float = 0.0
+    size_exponent: float = 0.0
 
     def __post_init__(self):
         for name in ("sigma_x", "sigma_y", "sigma_z"):
             value = getattr(self, name)
             _require(_number(f"dem.focus.{name}", value) > 0, f"dem.focus.{name}", value, "> 0")
+        _require(_number("dem.focus.z0", self.z0) >= 0, "dem.focus.z0", self.z0,
+                 ">= 0 (and below dem.box.L_z)")
+        _require(0 <= _number("dem.focus.size_exponent", self.size_exponent) <= 3, "dem.focus.size_exponent",
+                 self.size_exponent, "in [0, 3] (2: a force on the cross-section, 3: on the volume)")
 
 
 @dataclass(frozen=True)
@@ -209,6 +230,8 @@ class DEMParams:
 
     def __post_init__(self):
         check_box_holds_grains(self.box, self.grains)
+        _require(self.focus.z0 < self.box.L_z, "dem.focus.z0", self.focus.z0,
+                 f"below the top wall, dem.box.L_z = {self.box.L_z:g}")
         check_time_step(self.numerics, self.contact, self.grains)
 
     @classmethod
@@ -219,18 +242,19 @@ class DEMParams:
         unknown = set(d) - set(parts)
         if unknown:
             raise ConfigError(f"dem: unknown keys {sorted(unknown)}; allowed: {sorted(parts)}")
-        kwargs = {}
-        for key, kind in parts.items():
-            sub = dict(d.get(key, {}))
-            names = {f.name for f in dataclasses.fields(kind)}
-            bad = set(sub) - names
-            if bad:
-                raise ConfigError(f"dem.{key}: unknown keys {sorted(bad)}; allowed: {sorted(names)}")
-            kwargs[key] = kind(**sub)
-        return cls(**kwargs)
+        return cls(**{key: _built(kind, f"dem.{key}", d.get(key, {})) for key, kind in parts.items()})
 
     def to_dict(self) -> dict:
         return dataclasses.asdict(self)
+
+
+def _built(kind, name: str, d: dict):
+    """kind(**d) from the config section called name; keys that are not fields of kind are refused."""
+    names = {f.name for f in dataclasses.fields(kind)}
+    bad = set(d) - names
+    if bad:
+        raise ConfigError(f"{name}: unknown keys {sorted(bad)}; allowed: {sorted(names)}")
+    return kind(**d)
 
 
 def check_box_holds_grains(box: BoxParams, grains: GrainParams) -> None:
@@ -339,7 +363,7 @@ def check_time_step(numerics: NumericsParams, contact: ContactParams, grains: Gr
                           f"(stability limit {t_s:.4g}, of {spring}; {law})")
 
 
-# ------------------------------------------------------------------ rainfall (grains.dem.packing)
+# ------------------------------------------------------------------ preparation (grains.dem.packing)
 @dataclass(frozen=True)
 class RainParams:
     """layer [d]: thickness of the insertion layer below the top wall; fraction [1]: volume
@@ -352,6 +376,57 @@ class RainParams:
         _require(_number("packing.rain.layer", self.layer) > 0, "packing.rain.layer", self.layer, "> 0")
         _require(0 < _number("packing.rain.fraction", self.fraction) <= 0.3, "packing.rain.fraction",
                  self.fraction, "in (0, 0.3] (random sequential addition jams near 0.38)")
+
+
+@dataclass(frozen=True)
+class FillParams:
+    """fraction [1]: volume fraction of the dilute random fill, every grain placed at once, at rest,
+    in a column of the box's section."""
+
+    fraction: float = 0.1
+
+    def __post_init__(self):
+        _require(0 < _number("packing.fill.fraction", self.fraction) <= 0.3, "packing.fill.fraction",
+                 self.fraction, "in (0, 0.3] (random sequential addition jams near 0.38)")
+
+
+METHODS = ("rain", "fill")
+
+
+@dataclass(frozen=True)
+class PackingParams:
+    """How a packing is prepared (grains.dem.packing): method "rain" (batches rained from the top,
+    rain) or "fill" (a dilute random fill left to settle, fill); mu [1] the friction of every
+    contact, grains and walls, while the packing is poured and settles (None: the run's)."""
+
+    method: str = "rain"
+    mu: float | None = None
+    rain: RainParams = field(default_factory=RainParams)
+    fill: FillParams = field(default_factory=FillParams)
+
+    def __post_init__(self):
+        _require(self.method in METHODS, "packing.method", self.method, f"one of {list(METHODS)}")
+        if self.mu is not None:
+            _require(_number("packing.mu", self.mu) >= 0, "packing.mu", self.mu, ">= 0 (or null)")
+
+    @classmethod
+    def from_dict(cls, packing: dict) -> "PackingParams":
+        """From a config's packing section (its seeds and rest criterion are read elsewhere)."""
+        given = {key: packing[key] for key in ("method", "mu") if key in packing}
+        return cls(rain=rain_params_from_dict(packing.get("rain", {})),
+                   fill=_built(FillParams, "packing.fill", packing.get("fill", {})), **given)
+
+
+def with_friction(params: DEMParams, mu: float | None) -> DEMParams:
+    """params with Coulomb friction mu [1] on every contact, grains and walls; params itself for None."""
+    if mu is None:
+        return params
+    return dataclasses.replace(params, contact=dataclasses.replace(params.contact, mu=mu, mu_wall=None))
+
+
+def same_friction(a: ContactParams, b: ContactParams) -> bool:
+    """Whether two contact laws have the same grain-grain and grain-wall friction."""
+    return a.mu == b.mu and a.wall_friction == b.wall_friction
 
 
 def draw_diameters(grains: GrainParams, rng: np.random.Generator) -> np.ndarray:
@@ -377,8 +452,4 @@ def check_rain_fits(params: DEMParams, rain: RainParams, diameters: np.ndarray) 
 
 
 def rain_params_from_dict(d: dict) -> RainParams:
-    names = {f.name for f in dataclasses.fields(RainParams)}
-    bad = set(d) - names
-    if bad:
-        raise ConfigError(f"packing.rain: unknown keys {sorted(bad)}; allowed: {sorted(names)}")
-    return RainParams(**d)
+    return _built(RainParams, "packing.rain", d)

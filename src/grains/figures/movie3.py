@@ -4,9 +4,9 @@ Each frame draws the grains of the slab |x| < w around the focal plane (:mod:`gr
 discs of their radius in the (y, z) plane, true to scale, coloured by their displacement since the
 packing was at rest or by their speed, on one colour scale for the whole movie; the time since
 switch-on and whether the force is on stand in the top-left corner, the focal spot (one sigma_y by
-sigma_z, centred on the bottom wall) is dashed. Encoded as H.264 (yuv420p) MP4 by the ffmpeg that
-imageio-ffmpeg bundles; the still is the frame at switch-off (the last one with the force on), where
-the grains above the focus have moved farthest under the force. Both are written to a temporary name
+sigma_z, centred at the focus height z0 above the bottom wall) is dashed. Encoded as H.264 (yuv420p)
+MP4 by the ffmpeg that imageio-ffmpeg bundles; the still is the frame at switch-off (the last one with
+the force on), where the grains above the focus have moved farthest under the force. Both are written to a temporary name
 and renamed; the same slab gives the same bytes (the encoder's flags are bit-exact, no dates).
 """
 
@@ -87,7 +87,7 @@ class Frames:
         ax.set_aspect("equal")
         ax.set_facecolor("0.92")
         style.label(ax, x=style.axis_text("$y$", units.LENGTH), y=style.axis_text("$z$", units.LENGTH))
-        ax.add_patch(Ellipse((0.0, 0.0), 2 * float(slab.sigma_y), 2 * float(slab.sigma_z), fill=False,
+        ax.add_patch(Ellipse((0.0, float(slab.z0)), 2 * float(slab.sigma_y), 2 * float(slab.sigma_z), fill=False,
                              linestyle="--", linewidth=0.6, edgecolor="0.3", zorder=3))
         self.norm = colour_scale(slab, colour)
         self.discs = EllipseCollection([], [], [], units="xy", offsets=np.empty((0, 2)),

@@ -121,6 +121,7 @@ def movie_pulse(packing: xr.Dataset, dem: dict, pulses: dict, P_DEM: float, stri
         L_z=((), box.L_z, reduced("box height", units.LENGTH)),
         sigma_y=((), focus.sigma_y, reduced("focal width along y", units.LENGTH)),
         sigma_z=((), focus.sigma_z, reduced("focal depth", units.LENGTH)),
+        z0=((), focus.z0, reduced("height of the focus above the bottom wall", units.LENGTH)),
     )
     cost = {**sim.cost_summary(), "skipped_steps": out["skipped_steps"]}
     ds.attrs.update(io.provenance({"dem": dem, "pulses": pulses, "P_DEM": P_DEM, "stride": stride,

@@ -28,8 +28,10 @@ sweep:
   P_DEM: [1.5, 3.0]
 scan:
   seeds: [1]
-  bracket: {P_DEM: [0.5, 3.0, 8.0], n_pulses: 2}
-  refine: {n_points: 2, n_pulses: 2}
+  P_DEM: [0.5, 8.0]
+  resolution: 0.5
+  n_pulses: 2
+  max_rounds: 2
 model: {n_pulses: 200, n_realizations: 4, n_sigma: 21, cycle_realizations: 10}
 acoustics: {n_P: 11}
 stress:
@@ -49,4 +51,12 @@ tradeoff:
     n_pulses: 2
     stats: high
     N: [1, 2, 3]
+sensitivity:               # two choices, two values each: one reaches the packing (its own), one the pulses only
+  choices:
+    tangential_stiffness:
+      label: "k_t / k_n"
+      values: {half: {dem.contact.k_t: 5.0e+3}, one: {dem.contact.k_t: 1.0e+4}}
+    T_on:
+      label: "T_on"
+      values: {T1: {pulses.T_on: 1.0}, T0.2: {pulses.T_on: 0.2}}
 publish: {folder: results/published}

@@ -1,0 +1,80 @@
+"""The variants of the sensitivity study: the configuration with one open modelling choice changed.
+
+The ``sensitivity`` section of a config names choices the paper leaves open (the pile's height, the
+packing's preparation, where and how the force acts, the tangential law, the walls, T_on, the rest
+test), each with values; a value is a patch, a mapping of dotted config keys to what they become
+(``{"dem.focus.z0": 1.0}``). A variant is named ``<choice>-<value>`` and its configuration is the
+config with its patch applied and its scan section from ``sensitivity.scan`` (over the config's own),
+validated like any config (grains.config.variant_config). A variant whose patch reaches the packing (``dem.grains``, ``dem.box``,
+``dem.contact``, ``dem.numerics`` or ``packing``) rains its own packings from ``sensitivity.seeds``;
+one that changes only the force or the pulses starts from the main workflow's packings. The config's
+own value of every choice is the main workflow's scan itself (results/scan/threshold.nc).
+"""
+
+from __future__ import annotations
+
+import copy
+
+from grains.errors import ConfigError
+
+PACKING_PARTS = ("dem.grains.", "dem.box.", "dem.contact.", "dem.numerics.", "packing.")
+BASE = "base"
+
+
+def variants(config: dict) -> dict[str, tuple[str, str, dict]]:
+    """{variant: (choice, value, patch)} of the config's sensitivity section, in its order."""
+    out = {}
+    for choice, spec in config["sensitivity"]["choices"].items():
+        for value, patch in spec["values"].items():
+            out[f"{choice}-{value}"] = (choice, value, dict(patch))
+    return out
+
+
+def changes_packing(patch: dict) -> bool:
+    """Whether a patch reaches what a packing is made with (its grains, box, contact law, numerics or
+    preparation), so that the variant needs packings of its own."""
+    return any(key.startswith(PACKING_PARTS) for key in patch)
+
+
+def patched(config: dict, patch: dict, where: str) -> dict:
+    """A deep copy of ``config`` with every dotted key of ``patch`` set; ConfigError naming ``where`` and
+    the key when it does not lead through mappings of the config."""
+    out = copy.deepcopy(config)
+    for key, value in patch.items():
+        node, *path = out, *key.split(".")
+        for part in path[:-1]:
+            node = node.get(part) if isinstance(node, dict) else None
+            if not isinstance(node, dict):
+                raise ConfigError(f"{where}: key {key!r} does not name a key of the config (no section {part!r})")
+        node[path[-1]] = copy.deepcopy(value)
+    return out
+
+
+def unvalidated(config: dict, variant: str) -> tuple[dict, str]:
+    """(configuration, where): one variant's configuration before validation (grains.config.variant_config
+    validates it), without the study, publish and tradeoff sections, its scan from sensitivity.scan over the
+    config's own on the study's seeds; ``where`` names its patch in the config, for messages."""
+    table = variants(config)
+    if variant not in table:
+        raise ConfigError(f"sensitivity variant {variant!r}: must be one of {', '.join(table)}")
+    choice, value, patch = table[variant]
+    where = f"sensitivity.choices.{choice}.values.{value}"
+    base = {k: v for k, v in config.items() if k not in ("sensitivity", "publish", "tradeoff")}
+    base["scan"] = {**config["scan"], **config["sensitivity"].get("scan", {}), "seeds": list(seeds(config))}
+    out = patched(base, patch, where)
+    out["packing"]["seeds"] = sorted(set(out["packing"]["seeds"]) | set(seeds(config)))
+    return out, where
+
+
+def seeds(config: dict) -> list[int]:
+    """The packings every variant is scanned on: sensitivity.seeds, or the main scan's."""
+    return list(config["sensitivity"].get("seeds", config["scan"]["seeds"]))
+
+
+def label(config: dict, variant: str) -> dict:
+    """{"variant", "choice", "value", "patch", "label"} of a variant (``base``: the config's own values)."""
+    if variant == BASE:
+        return {"variant": BASE, "choice": "", "value": BASE, "patch": {}, "label": "this config"}
+    choice, value, patch = variants(config)[variant]
+    return {"variant": variant, "choice": choice, "value": value, "patch": patch,
+            "label": config["sensitivity"]["choices"][choice].get("label", choice)}

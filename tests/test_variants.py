@@ -1,0 +1,72 @@
+"""The variants of the sensitivity study (grains.variants): a patch sets dotted keys and nothing else,
+which patches reach the packing, each variant's scan and packings, and a bad variant refused by name
+when the config is loaded, before any job."""
+
+import copy
+from pathlib import Path
+
+import pytest
+import yaml
+
+from grains import config as grains_config
+from grains import variants
+from grains.errors import ConfigError
+
+TINY = Path(__file__).resolve().parent / "tiny" / "config" / "config.yaml"
+
+
+def tiny(**sensitivity):
+    cfg = yaml.safe_load(TINY.read_text())
+    if sensitivity:
+        cfg["sensitivity"] = sensitivity
+    return cfg
+
+
+def test_a_patch_sets_its_dotted_keys_only():
+    cfg = grains_config.validate(tiny())
+    out = variants.patched(cfg, {"dem.focus.z0": 1.0, "pulses.rest.max_speed": 5.0e-3}, "here")
+    assert out["dem"]["focus"]["z0"] == 1.0 and out["pulses"]["rest"]["max_speed"] == 5.0e-3
+    out["dem"]["focus"]["z0"] = cfg["dem"]["focus"]["z0"]
+    out["pulses"]["rest"]["max_speed"] = cfg["pulses"]["rest"]["max_speed"]
+    assert out == cfg                                   # nothing else changed, and the original is untouched
+    with pytest.raises(ConfigError, match=r"here: key 'dem.nothing.z0' does not name a key of the config"):
+        variants.patched(cfg, {"dem.nothing.z0": 1.0}, "here")
+
+
+@pytest.mark.parametrize(("patch", "reaches"), [({"dem.grains.n": 4000}, True), ({"packing.mu": 0.0}, True),
+                                                ({"dem.contact.mu_wall": 0.0}, True), ({"dem.focus.z0": 1.0}, False),
+                                                ({"pulses.T_on": 5.0}, False)])
+def test_which_patches_reach_the_packing(patch, reaches):
+    assert variants.changes_packing(patch) is reaches
+
+
+def test_the_tiny_variants_their_scan_and_their_seeds():
+    """Four variants named choice-value in the config's order; each variant's scan is the config's with the
+    study's overrides, on the study's seeds, and its config has no sensitivity section of its own."""
+    cfg = grains_config.validate(tiny())
+    table = variants.variants(cfg)
+    assert list(table) == ["tangential_stiffness-half", "tangential_stiffness-one", "T_on-T1", "T_on-T0.2"]
+    v = grains_config.variant_config(cfg, "T_on-T0.2")
+    assert v["pulses"]["T_on"] == 0.2 and "sensitivity" not in v and "publish" not in v
+    assert v["scan"]["seeds"] == cfg["scan"]["seeds"] and v["scan"]["max_rounds"] == cfg["scan"]["max_rounds"]
+    study = copy.deepcopy(cfg)
+    study["sensitivity"]["scan"] = {"n_pulses": 3}
+    assert grains_config.variant_config(study, "T_on-T1")["scan"]["n_pulses"] == 3
+    with pytest.raises(ConfigError, match=r"sensitivity variant 'T_on-T9': must be one of"):
+        grains_config.variant_config(cfg, "T_on-T9")
+
+
+def test_a_bad_variant_is_refused_by_name_when_the_config_loads():
+    bad = tiny(choices={"focus_height": {"values": {"z60": {"dem.focus.z0": 60.0}}}})
+    with pytest.raises(ConfigError) as err:
+        grains_config.validate(bad)
+    assert "sensitivity.choices.focus_height.values.z60 = {'dem.focus.z0': 60.0}: " in str(err.value)
+    assert "dem.focus.z0 = 60.0" in str(err.value)
+    unknown = tiny(choices={"walls": {"values": {"x": {"dem.walls.mu": 0.0}}}})
+    with pytest.raises(ConfigError, match=r"sensitivity.choices.walls.values.x: key 'dem.walls.mu' does not name a "
+                                          r"key of the config \(no section 'walls'\)"):
+        grains_config.validate(unknown)
+    outside = tiny(seeds=[7], choices={"T_on": {"values": {"T1": {"pulses.T_on": 1.0}}}})
+    with pytest.raises(ConfigError, match=r"sensitivity.seeds = \[7\]: must be each one of packing.seeds = \[1\] "
+                                          r"\(variants T_on-T1 start from its packings\)"):
+        grains_config.validate(outside)
