@@ -54,9 +54,10 @@ def main():
     print("\n## Threshold scan")
     for P, k, n in zip(scan.P_DEM.values, scan.k.values, scan.N.values):
         print(f"  P_DEM = {P:g}: phi = {fraction(int(k), int(n))}")
-    print(f"  P_1/2 = {float(scan.P_half):.2f} [{float(scan.P_half_low):.2f}, {float(scan.P_half_high):.2f}], "
-          f"w = {float(scan.w):.3f}; fitted phi = 0.1 / 0.5 / 0.9 at "
-          + " / ".join(f"{p:.2f}" for p in scan.P_at_phi.values))
+    print(f"  P_1/2 = {float(scan.P_half):.2f}, profile [{float(scan.P_half_low):.2f}, {float(scan.P_half_high):.2f}], "
+          f"credible [{float(scan.posterior_low_after[-1]):.2f}, {float(scan.posterior_high_after[-1]):.2f}], "
+          f"w = {float(scan.w):.3f}; {int(scan.pulses_after[-1])} pulses in {scan.sizes['scan_round']} rounds; "
+          "fitted phi = 0.1 / 0.5 / 0.9 at " + " / ".join(f"{p:.2f}" for p in scan.P_at_phi.values))
 
     print("\n## Series (Fig. 4)")
     for case in sorted(cfg["series"]["cases"], key=cfg["series"]["cases"].get):

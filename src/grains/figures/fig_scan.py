@@ -11,7 +11,7 @@ from grains.figures import style
 
 
 def build(scan):
-    fig, (ax, trace) = style.figure(width="column", rows=2, aspect=0.6)
+    fig, (ax, trace) = style.figure(width="column", rows=2, aspect=0.8)
     P = scan.P_DEM.values
     low, high = float(scan.P_half_low), float(scan.P_half_high)
     if np.isfinite(low) and np.isfinite(high):
@@ -24,7 +24,7 @@ def build(scan):
     ax.errorbar(P, scan.phi.values, yerr=yerr, marker="s", markersize=3.5, linestyle="none", capsize=1.5,
                 color=style.UNJAMMED, mfc=style.UNJAMMED, label="all packings and rounds")
     ax.set_ylim(-0.05, 1.05)
-    ax.legend(frameon=False, loc="lower right", fontsize="x-small")   # phi rises left to right: that corner is free
+    ax.legend(frameon=False, loc="upper left", fontsize="x-small")   # phi rises left to right: that corner is free
     style.label(ax, x="$P_{DEM}$", y="fraction of unjamming pulses, $\\phi$")
 
     pulses = scan.pulses_after.values
@@ -40,6 +40,12 @@ def build(scan):
     if np.isfinite(half):
         centre = float(scan.P_half)
         trace.axhspan(centre - half, centre + half, color="0.9", zorder=0, label=f"$\\pm${half:g} around the last")
+    bounds = np.concatenate([scan[f"{name}_after"].values for name in ("P_half_low", "P_half_high", "posterior_low",
+                                                                        "posterior_high")])
+    bounds = bounds[np.isfinite(bounds)]
+    if bounds.size:
+        pad = 0.05 * (bounds.max() - bounds.min() + 1e-9)
+        trace.set_ylim(bounds.min() - pad, bounds.max() + pad)
     trace.legend(frameon=False, loc="upper right", fontsize="x-small")
     style.label(trace, x="pulses run", y="$P_{1/2}$")
     style.panel_letters(fig, "ab")
