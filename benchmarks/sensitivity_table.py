@@ -1,8 +1,10 @@
 """The sensitivity study's table (results/sensitivity/sensitivity.nc, or a file of the same form) as the
 Markdown rows of docs/paper.md: per variant, P_1/2 with its credible and profile intervals, its shift from
-the config's own, the logistic width, whether it moves the threshold, the scan's pulses and CPU time.
+the config's own, the logistic width, whether it moves the threshold, the scan's pulses and CPU time; and,
+from the statistics file beside it (results/sensitivity/statistics.nc) where there is one, Fig. 7's
+per-grain <C> and sd(dPi) by outcome at each variant's own intermittent amplitude, beside the paper's.
 
-    python benchmarks/sensitivity_table.py [results/sensitivity/sensitivity.nc]
+    python benchmarks/sensitivity_table.py [results/sensitivity/sensitivity.nc [results/sensitivity/statistics.nc]]
 """
 
 from __future__ import annotations
@@ -30,6 +32,29 @@ def rows(study) -> list[str]:
     return out
 
 
+# Fig. 7(b, c) of the paper: <C> +- sd and sd(dPi) [m g / d^2], after jammed and after unjamming pulses
+PAPER = {"jammed": (0.921, 0.035, 28.8), "unjammed": (0.873, 0.017, 36.0)}
+
+
+def statistics_rows(stats) -> list[str]:
+    out = ["| choice | value | P_DEM of the series | phi | <C> after unjamming (pairs) | <C> after jammed (pairs) "
+           "| sd(dPi) unjamming / jammed |", "|---|---|---|---|---|---|---|",
+           f"| the paper | | 10 | | {PAPER['unjammed'][0]} ± {PAPER['unjammed'][1]} | {PAPER['jammed'][0]} ± "
+           f"{PAPER['jammed'][1]} | {PAPER['unjammed'][2]} / {PAPER['jammed'][2]} |"]
+    for v in stats.variant.values:
+        r = stats.sel(variant=v)
+        c = {o: f"{float(r.C_mean.sel(outcome=o)):.3f} ± {float(r.C_sd.sel(outcome=o)):.3f} "
+                f"({int(r.n_pairs.sel(outcome=o))})" for o in ("unjammed", "jammed")}
+        out.append(f"| {str(r.choice.values) or 'this config'} | {r.value.values} | {float(r.P_DEM):g} | "
+                   f"{float(r.phi):.2f} | {c['unjammed']} | {c['jammed']} | {float(r.dPi_sd.sel(outcome='unjammed')):.1f}"
+                   f" / {float(r.dPi_sd.sel(outcome='jammed')):.1f} |")
+    return out
+
+
 if __name__ == "__main__":
     path = Path(sys.argv[1]) if len(sys.argv) > 1 else ROOT / "results" / "sensitivity" / "sensitivity.nc"
     print("\n".join(rows(io.read(path))))
+    statistics = Path(sys.argv[2]) if len(sys.argv) > 2 else path.with_name("statistics.nc")
+    if statistics.is_file():
+        print()
+        print("\n".join(statistics_rows(io.read(statistics))))

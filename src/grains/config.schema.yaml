@@ -408,6 +408,14 @@ properties:
           half_width: {type: number, exclusiveMinimum: 0}
           max_rounds: {type: integer, minimum: 1, maximum: 100}
           level: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+      statistics:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: "Fig. 7's per-grain statistics at a variant's own intermittent amplitude (its threshold's posterior mean on the scan's grid), from one series on its first packing"
+        properties:
+          rest_states: {type: integer, minimum: 2, default: 32, description: "pulses of the series, one rest state after each, >= 2"}
+          variants: {enum: [moved, all], default: moved, description: "which variants get the series: those that move P_1/2 (the config's own outside their credible interval), or all"}
       choices:
         type: object
         minProperties: 1

@@ -164,6 +164,15 @@ STAGES = {s.name: s for s in (
           ("threshold",), "grains.stages:_scan_threshold", lambda c, o: {"scan": _scan(c)}, default_run="scan"),
     Stage("sensitivity", "P_1/2 of every variant of the sensitivity study beside the config's own", ("thresholds+",),
           ("sensitivity",), "grains.stages:_sensitivity_table", _sensitivity, default_run=False),
+    Stage("sensitivity-series", "a variant's pulse series at its own intermittent amplitude (its threshold's, "
+          "on the scan's grid)", ("packing", "threshold"), ("summary", "rest"), "grains.stages:_sensitivity_series",
+          lambda c, o: {"dem": c["dem"], "pulses": c["pulses"], "n_pulses": c["series"]["n_pulses"],
+                        "resolution": c["scan"]["resolution"]},
+          ("variant", "seed"), dem=True, resumable=True, default_run=False),
+    Stage("sensitivity-statistics", "Fig. 7's per-grain statistics of the config's own intermittent series and of "
+          "each variant's series, beside the variants' P_1/2", ("sensitivity", "base", "rests*", "summaries*"),
+          ("statistics",), "grains.stages:_sensitivity_statistics",
+          lambda c, o: {"statistics": c["stress"]["statistics"]}, default_run=False),
     Stage("publish", "the default run's figures and small datasets, copied with their provenance",
           ("files+",), ("provenance",), "grains.stages:_publish",
           lambda c, o: {"config": c, "codes": run_codes(c), "folder": c["publish"]["folder"]},
@@ -466,6 +475,32 @@ def _sensitivity_table(inp, p, o):
 
     return sensitivity_stage([inputs.read(f, "scan threshold") for f in inp["thresholds"]], p["labels"],
                              p["half_width"])
+
+
+def _sensitivity_series(inp, p, o):
+    from grains.analysis.sensitivity import intermittent_amplitude
+    from grains.pulses.series import series_stage
+
+    P = intermittent_amplitude(inputs.read(inp["threshold"], "scan threshold"), p["resolution"])
+    summary, rest, _ = series_stage(inputs.read(inp["packing"], "state", p["dem"]), p["dem"], p["pulses"],
+                                    {"P_DEM": P, "n_pulses": p["n_pulses"]}, threads=o.get("threads", 1),
+                                    checkpoint=o.get("checkpoint"))
+    summary.attrs.update(variant=o["variant"])
+    return summary, rest
+
+
+def _sensitivity_statistics(inp, p, o):
+    from grains.analysis import series
+    from grains.analysis.sensitivity import moved_statistics_stage
+
+    study = io.read(inp["sensitivity"])
+    stats = {str(study.variant.values[0]):
+             series.regime_statistics(io.read(inp["base"]), "intermittent")}
+    for rest, summary in zip(inp["rests"], inp["summaries"]):
+        summary = inputs.read(summary, "summary")
+        stats[summary.attrs["variant"]] = series.series_grain_statistics(inputs.read(rest, "rest"), summary,
+                                                                         p["statistics"])
+    return moved_statistics_stage(study, stats)
 
 
 def _publish(inp, p, o):

@@ -4,7 +4,8 @@ The ``sensitivity`` section of a config names choices the paper leaves open (the
 packing's preparation, where and how the force acts, the tangential law, the walls, T_on, the rest
 test), each with values; a value is a patch, a mapping of dotted config keys to what they become
 (``{"dem.focus.z0": 1.0}``). A variant is named ``<choice>-<value>`` and its configuration is the
-config with its patch applied and its scan section from ``sensitivity.scan`` (over the config's own),
+config with its patch applied, its scan section from ``sensitivity.scan`` (over the config's own) and
+its series of ``sensitivity.statistics.rest_states`` pulses (the one run at its own threshold),
 validated like any config (grains.config.variant_config). A variant whose patch reaches the packing (``dem.grains``, ``dem.box``,
 ``dem.contact``, ``dem.numerics`` or ``packing``) rains its own packings from ``sensitivity.seeds``;
 one that changes only the force or the pulses starts from the main workflow's packings. The config's
@@ -53,7 +54,7 @@ def patched(config: dict, patch: dict, where: str) -> dict:
 def unvalidated(config: dict, variant: str) -> tuple[dict, str]:
     """(configuration, where): one variant's configuration before validation (grains.config.variant_config
     validates it), without the study, publish and tradeoff sections, its scan from sensitivity.scan over the
-    config's own on the study's seeds; ``where`` names its patch in the config, for messages."""
+    config's own on the study's seeds, its series of sensitivity.statistics.rest_states pulses; ``where`` names its patch in the config, for messages."""
     table = variants(config)
     if variant not in table:
         raise ConfigError(f"sensitivity variant {variant!r}: must be one of {', '.join(table)}")
@@ -61,6 +62,7 @@ def unvalidated(config: dict, variant: str) -> tuple[dict, str]:
     where = f"sensitivity.choices.{choice}.values.{value}"
     base = {k: v for k, v in config.items() if k not in ("sensitivity", "publish", "tradeoff")}
     base["scan"] = {**config["scan"], **config["sensitivity"].get("scan", {}), "seeds": list(seeds(config))}
+    base["series"] = {**config["series"], "n_pulses": config["sensitivity"]["statistics"]["rest_states"]}
     out = patched(base, patch, where)
     out["packing"]["seeds"] = sorted(set(out["packing"]["seeds"]) | set(seeds(config)))
     return out, where

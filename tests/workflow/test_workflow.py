@@ -247,8 +247,11 @@ def test_a_failing_job_s_log_ends_with_the_one_line_the_cli_prints(tiny):
 def test_the_sensitivity_target_scans_every_variant_on_its_own_packings_where_it_needs_them(tiny):
     """The tiny study (two choices, two values each): every variant's scan and the table, the k_t variants on
     packings of their own, the T_on ones from the main packing; the table's first row is the main scan's;
-    a rerun does nothing, and the default target stays up to date."""
+    every variant's series at its own threshold, and the statistics beside the config's own intermittent
+    series; a rerun does nothing, and the default target stays up to date."""
     from grains import io
+    from grains.analysis import series
+    from grains.analysis.sensitivity import intermittent_amplitude
 
     snakemake(tiny, "sensitivity")
     table = io.read(tiny / "results" / "sensitivity" / "sensitivity.nc")
@@ -264,5 +267,15 @@ def test_the_sensitivity_target_scans_every_variant_on_its_own_packings_where_it
     with io.read(study / "tangential_stiffness-half" / "packing" / "seed1.nc") as packing:
         assert '"k_t":5000.0' in packing.attrs["params"].replace(" ", "")
     assert (tiny / "results" / "figures" / "fig_sensitivity.png").stat().st_size > 1000
+    # the series at each variant's own threshold (the tiny config asks for every variant's), on its first packing
+    stats = io.read(study / "statistics.nc")
+    assert stats.variant.values.tolist() == table.variant.values.tolist()
+    for variant in table.variant.values[1:]:
+        expected = intermittent_amplitude(io.read(study / variant / "threshold.nc"), 0.5)   # tiny scan.resolution
+        assert float(stats.P_DEM.sel(variant=variant)) == expected
+        assert int(stats.n_rest.sel(variant=variant).sum()) == 3                          # statistics.rest_states
+    own = series.regime_statistics(io.read(tiny / "results" / "statistics" / "pressure_statistics.nc"), "intermittent")
+    np.testing.assert_array_equal(stats.C_mean.sel(variant="base").values,
+                                  own.C_mean.sel(outcome=["jammed", "unjammed"]).values)
     assert NOTHING in snakemake(tiny, "-n", "sensitivity")
     assert NOTHING in snakemake(tiny, "-n")

@@ -4,6 +4,7 @@
 import json
 
 from grains import config as grains_config
+from grains import io as grains_io
 from grains import paths as grains_paths
 from grains import resources as grains_resources
 from grains import stages as grains_stages
@@ -293,6 +294,32 @@ def all_variant_chains(wildcards):
         variant_config(wildcards)["scan"]["max_rounds"],
         variant=wildcards.variant,
     )
+
+
+def series_variants():
+    """The variants that get a series at their own threshold (sensitivity.statistics.variants): every one, or
+    those that move P_1/2, read from the table (a checkpoint)."""
+    table = grains_variants.variants(config)
+    if config["sensitivity"]["statistics"]["variants"] == "all":
+        return list(table)
+    study = grains_io.read(checkpoints.sensitivity_table.get().output[0])
+    return [str(v) for v, moved in zip(study.variant.values, study.moved.values) if moved and str(v) in table]
+
+
+def variant_series(kind):
+    """The ``kind`` (rest, summary) files of the variants' series, on each one's first packing."""
+    seed = grains_variants.seeds(config)[0]
+    return [f"results/sensitivity/{v}/series/seed{seed}_{kind}.nc" for v in series_variants()]
+
+
+def variant_series_job(key):
+    """A scheduler request for reading the variants' series one after another: the largest scene's memory,
+    the sum of their times."""
+    def request(wildcards):
+        jobs = [grains_resources.series_analysis_job(grains_config.variant_config(config, v), 1) for v in series_variants()]
+        jobs = jobs or [LIGHT_JOB]
+        return max(j[key] for j in jobs) if key == "mem_mb" else sum(j[key] for j in jobs)
+    return request
 
 
 def sensitivity_thresholds():

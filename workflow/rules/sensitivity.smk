@@ -1,7 +1,9 @@
 # What the paper leaves open, measured (grains.variants, grains.analysis.sensitivity): every variant of the
 # sensitivity section, one open choice changed, gets its own adaptive threshold scan (the rules of scan.smk,
 # run with the variant's configuration), on its own packings where the choice reaches the packing; then
-# P_1/2 per variant beside the main scan's. Off the default target: `snakemake --cores 2 sensitivity`.
+# P_1/2 per variant beside the main scan's (a checkpoint: it says which variants move it); then, for those
+# (sensitivity.statistics.variants), a series at the variant's own threshold and Fig. 7's per-grain
+# statistics beside the config's own. Off the default target: `snakemake --cores 2 sensitivity`.
 
 
 wildcard_constraints:
@@ -102,8 +104,8 @@ rule sensitivity_threshold:
         "../scripts/stage.py"
 
 
-rule sensitivity_table:
-    """P_1/2 of every variant beside the config's own, with its shift, width and cost."""
+checkpoint sensitivity_table:
+    """P_1/2 of every variant beside the config's own, with its shift, width and cost, and whether it moves it."""
     input:
         thresholds=sensitivity_thresholds(),
     output:
@@ -124,8 +126,59 @@ rule sensitivity_table:
         "../scripts/stage.py"
 
 
+rule sensitivity_series:
+    """A variant's series at its own intermittent amplitude, on its first packing (sensitivity.statistics)."""
+    input:
+        packing=variant_packing,
+        threshold="results/sensitivity/{variant}/threshold.nc",
+    output:
+        summary="results/sensitivity/{variant}/series/seed{seed}_summary.nc",
+        rest="results/sensitivity/{variant}/series/seed{seed}_rest.nc",
+    log:
+        "results/logs/sensitivity_series/{variant}_seed{seed}.log",
+    benchmark:
+        "results/benchmarks/sensitivity_series/{variant}_seed{seed}.tsv"
+    priority: PRIORITY["series"]
+    threads: config["execution"]["dem_threads"]
+    resources:
+        mem_mb=variant_job("series", "mem_mb"),
+        runtime=variant_job("series", "runtime"),
+    params:
+        stage="sensitivity-series",
+        settings=variant_settings("sensitivity-series"),
+        code=stage_code("sensitivity-series"),
+    script:
+        "../scripts/stage.py"
+
+
+rule sensitivity_statistics:
+    """Fig. 7's per-grain statistics of the config's own intermittent series and of each variant's series."""
+    input:
+        sensitivity="results/sensitivity/sensitivity.nc",
+        base="results/statistics/pressure_statistics.nc",
+        rests=lambda wildcards: variant_series("rest"),
+        summaries=lambda wildcards: variant_series("summary"),
+    output:
+        "results/sensitivity/statistics.nc",
+    log:
+        "results/logs/sensitivity_statistics/statistics.log",
+    benchmark:
+        "results/benchmarks/sensitivity_statistics/statistics.tsv"
+    threads: 1
+    resources:
+        mem_mb=variant_series_job("mem_mb"),
+        runtime=variant_series_job("runtime"),
+    params:
+        stage="sensitivity-statistics",
+        settings=stage_settings("sensitivity-statistics"),
+        code=stage_code("sensitivity-statistics"),
+    script:
+        "../scripts/stage.py"
+
+
 rule sensitivity:
     """The whole sensitivity study and its figure (on demand: snakemake --cores 2 sensitivity)."""
     input:
         "results/sensitivity/sensitivity.nc",
+        "results/sensitivity/statistics.nc",
         expand("results/figures/fig_sensitivity.{ext}", ext=("pdf", "png")),

@@ -62,3 +62,48 @@ def sensitivity_stage(thresholds: list[xr.Dataset], labels: list[dict], half_wid
     ds.attrs.update(io.provenance({"labels": labels, "half_width": half_width},
                                   title="Sensitivity of the threshold to the open modelling choices"))
     return ds
+
+
+def intermittent_amplitude(threshold: xr.Dataset, resolution: float) -> float:
+    """The amplitude a variant's statistics are taken at: the posterior mean of its threshold after its
+    scan's last round (defined where the maximum-likelihood P_1/2 is not, as on a scan that stayed on
+    one side), on the scan's grid of step ``resolution`` [P_DEM]."""
+    centre = float(threshold.posterior_mean_after[-1])
+    return float(np.round(centre / resolution) * resolution)
+
+
+STATISTICS = (
+    ("C_mean", "mean of C(n_p) of the per-grain pressure"),
+    ("C_sd", "standard deviation of C(n_p) of the per-grain pressure"),
+    ("n_pairs", "pairs of successive rest states"),
+    ("dPi_mean", "mean increment of the per-grain pressure"),
+    ("dPi_sd", "standard deviation of the increments of the per-grain pressure"),
+)
+
+
+def moved_statistics_stage(study: xr.Dataset, stats: dict[str, xr.Dataset]) -> xr.Dataset:
+    """Fig. 7's per-grain statistics by outcome (jammed, unjammed) of one series per row of ``study``
+    (sensitivity_stage) named in ``stats`` ({variant: grains.analysis.series.series_grain_statistics of its
+    series}; the config's own, ``study``'s first row, its intermittent series), beside each variant's
+    P_1/2 and whether it moves it; the series' amplitude and fraction of unjamming pulses. C in [1], dPi
+    in m g / d^2."""
+    names = list(stats)
+    outcomes = ("jammed", "unjammed")
+    rows = study.sel(variant=names)
+    data = {}
+    for name, long in STATISTICS:
+        attrs = dict(stats[names[0]][name].attrs) | {"long_name": long}
+        data[name] = (("variant", "outcome"), np.array([[float(stats[v][name].sel(outcome=o)) for o in outcomes]
+                                                        for v in names]), attrs)
+    rest = np.array([[int(stats[v].n_rest.sel(outcome=o)) for o in outcomes] for v in names])
+    data["n_rest"] = (("variant", "outcome"), rest, plain("rest states, by the outcome of the pulse before"))
+    data["phi"] = ("variant", rest[:, 1] / rest.sum(axis=1), plain("fraction of the series' pulses that unjammed"))
+    data["P_DEM"] = ("variant", np.array([float(stats[v].P_DEM) for v in names]),
+                     plain("amplitude of the series, P_DEM = sqrt(F / m g)"))
+    for name in ("P_half", "posterior_low", "posterior_high", "moved", "label", "choice", "value"):
+        data[name] = ("variant", rows[name].values, rows[name].attrs)
+    ds = xr.Dataset(data, coords={"variant": ("variant", np.array(names), plain("variant of the study")),
+                                  "outcome": ("outcome", np.array(outcomes), plain("outcome of the pulse"))})
+    ds.attrs.update(io.provenance({"variants": names}, title="Per-grain pressure statistics at each variant's "
+                                                             "own intermittent amplitude"))
+    return ds

@@ -83,21 +83,11 @@ def pressure_statistics_stage(series_by_regime: dict[str, tuple[xr.Dataset, xr.D
     missing = [r for r in REGIMES if r not in series_by_regime]
     if missing:
         raise ValueError(f"series for regimes {missing} missing: need {list(REGIMES)}")
-    cfg = {**STATISTICS_DEFAULTS, **statistics_cfg}
     pulses = {r: series_by_regime[r][0].pulse.values.tolist() for r in REGIMES}
     if any(p != pulses[REGIMES[0]] for p in pulses.values()):
         raise ValueError(f"pulse numbers differ between regimes ({ {r: len(p) for r, p in pulses.items()} } "
                          "rest states): series.n_pulses must be common")
-    stats = []
-    for r in REGIMES:
-        rest, summary = series_by_regime[r]
-        x, stress, unjammed, P_DEM = rest_arrays(rest, summary, maps.COMPONENTS)
-        s = maps.grain_statistics(x, stress, unjammed, P_DEM, n_p=rest.pulse.values, bins=int(cfg["bins"]),
-                                  tail_quantile=float(cfg["tail_quantile"]), focal_k=float(cfg["focal_k"]))
-        for b in BINS:
-            s[f"{b}_centre"] = (b, s[b].values, s[b].attrs)
-            s = s.drop_vars(b)
-        stats.append(s)
+    stats = [series_grain_statistics(*series_by_regime[r], statistics_cfg) for r in REGIMES]
     out = xr.concat(stats, dim="regime", data_vars="all", coords="different", compat="equals", join="exact")
     names = [(cases or {}).get(r, "") for r in REGIMES]
     out = out.assign_coords(regime=("regime", np.array(REGIMES), plain("regime of the series (Fig. 7(c))")),
@@ -105,6 +95,20 @@ def pressure_statistics_stage(series_by_regime: dict[str, tuple[xr.Dataset, xr.D
     out.attrs = io.provenance({"statistics": statistics_cfg, "cases": cases or {}},
                               title="Statistics of the per-grain pressure, jammed / intermittent / fluidized")
     return out
+
+
+def series_grain_statistics(rest: xr.Dataset, summary: xr.Dataset, statistics_cfg: dict) -> xr.Dataset:
+    """:func:`maps.grain_statistics` of the rest states of one series (the per-grain Pi of Fig. 7), its bins
+    kept as ``<bin>_centre`` variables so that series of other amplitudes stack; statistics_cfg as
+    :func:`pressure_statistics_stage`'s."""
+    cfg = {**STATISTICS_DEFAULTS, **statistics_cfg}
+    x, stress, unjammed, P_DEM = rest_arrays(rest, summary, maps.COMPONENTS)
+    s = maps.grain_statistics(x, stress, unjammed, P_DEM, n_p=rest.pulse.values, bins=int(cfg["bins"]),
+                              tail_quantile=float(cfg["tail_quantile"]), focal_k=float(cfg["focal_k"]))
+    for b in BINS:
+        s[f"{b}_centre"] = (b, s[b].values, s[b].attrs)
+        s = s.drop_vars(b)
+    return s
 
 
 def regime_statistics(stats: xr.Dataset, regime: str) -> xr.Dataset:

@@ -52,6 +52,7 @@ tradeoff:
     stats: high
     N: [1, 2, 3]
 sensitivity:               # two choices, two values each: one reaches the packing (its own), one the pulses only
+  statistics: {rest_states: 3, variants: all}   # every variant's series, so the rules run whatever moves
   choices:
     tangential_stiffness:
       label: "k_t / k_n"
