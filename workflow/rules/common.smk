@@ -315,10 +315,15 @@ def variant_series(kind):
 def variant_series_job(key):
     """A scheduler request for reading the variants' series one after another: the largest scene's memory,
     the sum of their times."""
+
     def request(wildcards):
-        jobs = [grains_resources.series_analysis_job(grains_config.variant_config(config, v), 1) for v in series_variants()]
+        jobs = [
+            grains_resources.series_analysis_job(grains_config.variant_config(config, v), 1)
+            for v in series_variants()
+        ]
         jobs = jobs or [LIGHT_JOB]
         return max(j[key] for j in jobs) if key == "mem_mb" else sum(j[key] for j in jobs)
+
     return request
 
 
