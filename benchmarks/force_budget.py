@@ -1,0 +1,69 @@
+"""The force budget at the threshold: the total focused force on a packing, sum_i f_z(r_i) at P_DEM = P_1/2,
+over the pile's weight sum_i m_i g, for the config's own scan and for each variant of the sensitivity
+study that has run. The force on every grain is the engine's own (grains.dem.body_forces.focused_force,
+with the variant's focus), on the grains of the packings the variant's scan started from.
+
+    python benchmarks/force_budget.py --config config/config.yaml --config benchmarks/sensitivity_first.yaml \
+        [--results results]
+
+Prints, per variant and packing: P_1/2 and its credible interval, the ratio at P_1/2 (and at the interval's
+ends), the pile's height (the 99th percentile of the grains' tops) and its number of grains. A ratio that
+stays the same where P_1/2 moves says what sets the threshold.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path[:0] = [str(ROOT / "src")]    # this tree's grains first
+
+from grains import config as grains_config, io, variants  # noqa: E402
+from grains.dem.body_forces import focused_force  # noqa: E402
+from grains.dem.kernel_state import Body  # noqa: E402
+from grains.dem.params import DEMParams  # noqa: E402
+from grains.units import grain_mass  # noqa: E402
+
+
+def force_over_weight(packing, params: DEMParams, P: float) -> float:
+    """sum_i f_z(r_i) / sum_i m_i g at amplitude P [P_DEM] on the grains of ``packing``  [1]."""
+    body = Body.of(params, P ** 2)
+    x, r = packing.x.values, packing.radius.values
+    f = sum(focused_force(xi[0], xi[1], xi[2], 2.0 * ri, body) for xi, ri in zip(x, r))
+    return f / float(np.sum(grain_mass(r)) * params.numerics.gravity)
+
+
+def rows(config: dict, results: Path) -> list[str]:
+    out = ["| variant | P_1/2 [credible] | packing | grains | pile height [d] | total force / weight at P_1/2 "
+           "[at the interval's ends] |", "|---|---|---|---|---|---|"]
+    names = [variants.BASE, *variants.variants(config)]
+    for name in names:
+        if name == variants.BASE:
+            cfg, folder, own = config, results / "scan", False
+        else:
+            cfg, folder = grains_config.variant_config(config, name), results / "sensitivity" / name
+            own = variants.changes_packing(variants.variants(config)[name][2])
+        if not (folder / "threshold.nc").is_file():
+            continue
+        t = io.read(folder / "threshold.nc")
+        P, lo, hi = float(t.P_half), float(t.posterior_low_after[-1]), float(t.posterior_high_after[-1])
+        params = DEMParams.from_dict(cfg["dem"])
+        for seed in variants.seeds(config):
+            packing = io.read((folder if own else results) / "packing" / f"seed{seed}.nc")
+            top = float(np.percentile(packing.x.values[:, 2] + packing.radius.values, 99))
+            ratio = [force_over_weight(packing, params, p) for p in (P, lo, hi)]
+            out.append(f"| {name} | {P:.2f} [{lo:.2f}, {hi:.2f}] | {seed} | {packing.sizes['grain']} | {top:.1f} | "
+                       f"{ratio[0]:.3f} [{ratio[1]:.3f}, {ratio[2]:.3f}] |")
+    return out
+
+
+if __name__ == "__main__":
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--config", action="append", required=True, help="config files, layered in order")
+    parser.add_argument("--results", type=Path, default=ROOT / "results")
+    args = parser.parse_args()
+    print("\n".join(rows(grains_config.load(*args.config), args.results)))
