@@ -1,13 +1,13 @@
 # The part of the sensitivity study run first (docs/paper.md, "What the paper leaves open, measured"), layered
-# over config/config.yaml: the choices are replaced by the five variants measured, the scans and the
+# over config/config.yaml: the choices are replaced by the four variants measured, the scans and the
 # statistics at each moving variant's own threshold as shipped. The whole of it, table, statistics and figure:
-#   snakemake --cores 2 --configfile config/config.yaml benchmarks/sensitivity_first.yaml sensitivity
+#   snakemake --cores 2 sensitivity --configfile config/config.yaml benchmarks/sensitivity_first.yaml
 #   python benchmarks/sensitivity_table.py      # the tables of docs/paper.md
 sensitivity:
   choices:
     pile_height:
       label: "grains in the pile (its height)"
-      values: {n4000: {dem.grains.n: 4000}, n5500: {dem.grains.n: 5500}}
+      values: {n4000: {dem.grains.n: 4000}}
     preparation:
       label: "preparation of the packing"
       values: {fill: {packing.method: fill, packing.fill.fraction: 0.2}}
