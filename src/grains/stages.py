@@ -127,7 +127,7 @@ def _sensitivity(config, o):
                           "(config/config.yaml's: snakemake --cores 2 sensitivity)")
     names = [variants.BASE, *variants.variants(config)]
     return {"labels": [variants.label(config, v) for v in names],
-            "half_width": {**config["scan"], **config["sensitivity"]["scan"]}["half_width"]}
+            "half_width": variants.scan_section(config)["half_width"]}
 
 
 # the rest states and summaries of the series of the three regimes of Fig. 7 (grains.analysis.series.REGIMES)

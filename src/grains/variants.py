@@ -61,11 +61,16 @@ def unvalidated(config: dict, variant: str) -> tuple[dict, str]:
     choice, value, patch = table[variant]
     where = f"sensitivity.choices.{choice}.values.{value}"
     base = {k: v for k, v in config.items() if k not in ("sensitivity", "publish", "tradeoff")}
-    base["scan"] = {**config["scan"], **config["sensitivity"].get("scan", {}), "seeds": list(seeds(config))}
+    base["scan"] = {**scan_section(config), "seeds": list(seeds(config))}
     base["series"] = {**config["series"], "n_pulses": config["sensitivity"]["statistics"]["rest_states"]}
     out = patched(base, patch, where)
     out["packing"]["seeds"] = sorted(set(out["packing"]["seeds"]) | set(seeds(config)))
     return out, where
+
+
+def scan_section(config: dict) -> dict:
+    """The variants' scan section: sensitivity.scan over the config's own scan."""
+    return {**config["scan"], **config["sensitivity"].get("scan", {})}
 
 
 def seeds(config: dict) -> list[int]:

@@ -166,10 +166,9 @@ def round_chains(design, folder, scan_round, **wildcards):
     """The chains of one round of a scan under ``folder``, as the round's design (the checkpoint
     ``design``: scan_design, or sensitivity_design with the variant's wildcards) names them; none once the
     scan has stopped."""
-    from grains import io
     from grains.analysis import scan
 
-    with io.read(design.get(scan_round=str(scan_round), **wildcards).output[0]) as ds:
+    with grains_io.read(design.get(scan_round=str(scan_round), **wildcards).output[0]) as ds:
         amplitudes = scan.round_amplitudes(ds)
     return [
         f"{folder}/round{scan_round}/P{grains_paths.amplitude_name(P)}/seed{s}.nc"
