@@ -64,10 +64,11 @@ def test_tiny_config_through_slurm_equals_the_local_run(slurm_conf, tiny, tmp_pa
     # the profile as a user runs it; status checks every 2 s instead of 20 s: jobs here take seconds
     profile = ["--workflow-profile", str(repo / "workflow" / "profiles" / "slurm"),
                "--slurm-init-seconds-before-status-checks", "2"]
-    jobs = planned(snakemake(repo, *profile, "-n", env=env))
+    jobs = Counter(planned(snakemake(repo, *profile, "-n", env=env)))
     snakemake(repo, *profile, env=env, timeout=1200)
     jobs.pop("all")  # the target rule has no action: Snakemake does it locally, nothing to submit
-    # the dry run plans the scan's first design only: each round's checkpoint picks its chains when it runs
+    # the dry run plans the scan's first design and none of its chains: each round's checkpoint, the first
+    # one included, picks its chains when it runs
     jobs["run_scan_chain"] += len(list((repo / "results" / "scan").glob("round*/P*/seed*.nc")))
     jobs["scan_design"] = len(list((repo / "results" / "scan" / "design").glob("round*.nc")))
     assert sacct_rules(env) == Counter(jobs)
