@@ -3,7 +3,7 @@ over the pile's weight sum_i m_i g, for the config's own scan and for each varia
 study that has run. The force on every grain is the engine's own (grains.dem.body_forces.focused_force,
 with the variant's focus), on the grains of the packings the variant's scan started from.
 
-    python benchmarks/force_budget.py --config config/config.yaml --config benchmarks/sensitivity_first.yaml \
+    python benchmarks/force_budget.py --config config/config.yaml --config benchmarks/sensitivity_measured.yaml \
         [--results results]
 
 Prints, per variant and packing: P_1/2 and its credible interval, the ratio at P_1/2 (and at the interval's
