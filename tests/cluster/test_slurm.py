@@ -1,7 +1,8 @@
 """The tiny config through a real SLURM: a single-node cluster on loopback (slurm-up.sh, Debian's packages),
 the workflow's slurm profile (snakemake-executor-plugin-slurm). Every job of the DAG goes through sbatch
 (sacct lists it, by rule, completed), and every dataset equals the local run's (the session's `tiny`),
-values, dimensions and coordinates exactly; attributes (time of writing, host) aside. SLURM is stopped
+values, dimensions and coordinates exactly; attributes (time of writing, host) and the CPU times the jobs
+took (the scan's cost trace) aside. SLURM is stopped
 after the test, also when it fails. Needs root and apt-get (the packages are installed if missing)."""
 
 import os
@@ -58,6 +59,12 @@ def sacct_rules(env: dict) -> Counter:
     return Counter(row[2].removeprefix("rule_").split("_wildcards_")[0] for row in rows)
 
 
+def without_costs(ds: xr.Dataset) -> xr.Dataset:
+    """ds without the variables that measure the run instead of its result: the CPU time its jobs took
+    (cpu_s..., e.g. the scan's cpu_s_after), which differs from one run to the next."""
+    return ds.drop_vars([name for name in ds.data_vars if str(name).startswith("cpu_s")])
+
+
 def test_tiny_config_through_slurm_equals_the_local_run(slurm_conf, tiny, tmp_path):
     env = {"SLURM_CONF": slurm_conf}
     repo = copy_repo(tmp_path, ROOT / "tests" / "tiny" / "config" / "config.yaml")
@@ -79,4 +86,4 @@ def test_tiny_config_through_slurm_equals_the_local_run(slurm_conf, tiny, tmp_pa
         if rel.name == "provenance.nc":   # the sha256 of copies whose attrs hold the time they were written
             continue
         with xr.open_dataset(repo / rel) as a, xr.open_dataset(tiny / rel) as b:
-            xr.testing.assert_equal(a, b)  # values, dims, coords; attrs are not compared
+            xr.testing.assert_equal(without_costs(a), without_costs(b))  # values, dims, coords; not attrs
