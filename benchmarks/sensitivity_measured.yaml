@@ -7,10 +7,10 @@ sensitivity:
   choices:
     pile_height:
       label: "grains in the pile (its height)"
-      values: {n4000: {dem.grains.n: 4000}}
+      values: {n4000: {dem.grains.n: 4000}, n5500: {dem.grains.n: 5500}}
     preparation:
       label: "preparation of the packing"
-      values: {fill: {packing.method: fill, packing.fill.fraction: 0.2}}
+      values: {fill: {packing.method: fill, packing.fill.fraction: 0.2}, frictionless: {packing.mu: 0.0}}
     focus_height:
       label: "focus height z0 [d]"
       values: {z1: {dem.focus.z0: 1.0}, z2.5: {dem.focus.z0: 2.5}}
