@@ -19,4 +19,4 @@ sensitivity:
       values: {k2: {dem.focus.size_exponent: 2.0}, k3: {dem.focus.size_exponent: 3.0}}
     wall_friction:
       label: "wall friction mu_wall"
-      values: {smooth: {dem.contact.mu_wall: 0.0}, rough: {dem.contact.mu_wall: 0.5}}
+      values: {rough: {dem.contact.mu_wall: 0.5}}   # smooth (0): not at rest after a pulse (docs/paper.md)
