@@ -20,3 +20,9 @@ sensitivity:
     wall_friction:
       label: "wall friction mu_wall"
       values: {rough: {dem.contact.mu_wall: 0.5}}   # smooth (0): not at rest after a pulse (docs/paper.md)
+    tangential_stiffness:
+      label: "k_t / k_n"
+      values: {half: {dem.contact.k_t: 5.0e+3}, one: {dem.contact.k_t: 1.0e+4}}
+    T_on:
+      label: "T_on [sqrt(d/g)]"
+      values: {T20: {pulses.T_on: 20.0}}
