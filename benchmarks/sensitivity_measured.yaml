@@ -26,3 +26,6 @@ sensitivity:
     T_on:
       label: "T_on [sqrt(d/g)]"
       values: {T20: {pulses.T_on: 20.0}}
+    pairs:
+      label: "two choices at once"
+      values: {frictionless_z2.5: {packing.mu: 0.0, dem.focus.z0: 2.5}}
