@@ -7,8 +7,11 @@ with the variant's focus), on the grains of the packings the variant's scan star
         [--results results]
 
 Prints, per variant and packing: P_1/2 and its credible interval, the ratio at P_1/2 (and at the interval's
-ends), the pile's height (the 99th percentile of the grains' tops) and its number of grains. A ratio that
-stays the same where P_1/2 moves says what sets the threshold.
+ends), the pile's height (the 99th percentile of the grains' tops), its number of grains, and the packing's
+static observables (grains.analysis.static, as the speed/accuracy table has them): the bulk packing
+fraction, the mean coordination and the share of the weight the floor carries (the rest hangs on the side
+walls by friction). A ratio that stays the same where P_1/2 moves says what sets the threshold; where it
+does not, the packing's columns say what else differs.
 """
 
 from __future__ import annotations
@@ -23,9 +26,11 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path[:0] = [str(ROOT / "src")]    # this tree's grains first
 
 from grains import config as grains_config, io, variants  # noqa: E402
+from grains.analysis.static import static_observables  # noqa: E402
 from grains.dem.body_forces import focused_force  # noqa: E402
 from grains.dem.kernel_state import Body  # noqa: E402
 from grains.dem.params import DEMParams  # noqa: E402
+from grains.dem.state import GrainState  # noqa: E402
 from grains.units import grain_mass  # noqa: E402
 
 
@@ -38,8 +43,8 @@ def force_over_weight(packing, params: DEMParams, P: float) -> float:
 
 
 def rows(config: dict, results: Path) -> list[str]:
-    out = ["| variant | P_1/2 [credible] | packing | grains | pile height [d] | total force / weight at P_1/2 "
-           "[at the interval's ends] |", "|---|---|---|---|---|---|"]
+    out = ["| variant | P_1/2 [credible] | packing | grains | pile height [d] | phi bulk | Z | floor's share "
+           "| total force / weight at P_1/2 [at the interval's ends] |", "|---|---|---|---|---|---|---|---|---|"]
     names = [variants.BASE, *variants.variants(config)]
     for name in names:
         if name == variants.BASE:
@@ -55,8 +60,11 @@ def rows(config: dict, results: Path) -> list[str]:
         for seed in variants.seeds(config):
             packing = io.read((folder if own else results) / "packing" / f"seed{seed}.nc")
             top = float(np.percentile(packing.x.values[:, 2] + packing.radius.values, 99))
+            rest = static_observables(GrainState.from_dataset(packing), params.box.lower, params.box.upper,
+                                      gravity=params.numerics.gravity)
             ratio = [force_over_weight(packing, params, p) for p in (P, lo, hi)]
             out.append(f"| {name} | {P:.2f} [{lo:.2f}, {hi:.2f}] | {seed} | {packing.sizes['grain']} | {top:.1f} | "
+                       f"{rest['phi_bulk']:.3f} | {rest['Z_mean']:.2f} | {rest['bottom_share']:.3f} | "
                        f"{ratio[0]:.3f} [{ratio[1]:.3f}, {ratio[2]:.3f}] |")
     return out
 

@@ -23,9 +23,6 @@ sensitivity:
     tangential_stiffness:
       label: "k_t / k_n"
       values: {half: {dem.contact.k_t: 5.0e+3}, one: {dem.contact.k_t: 1.0e+4}}
-    T_on:
-      label: "T_on [sqrt(d/g)]"
-      values: {T20: {pulses.T_on: 20.0}}
     pairs:
       label: "two choices at once"
       values: {frictionless_z2.5: {packing.mu: 0.0, dem.focus.z0: 2.5}}
