@@ -66,7 +66,7 @@ fit: {scale: 1.0, n_bins: 400, level: 0.95, profile: true, seed: 1, n_pulses: 10
 # What the paper leaves open, measured (docs/paper.md): one choice at a time, each value its own adaptive scan
 # on packings 1 and 2 (a value that reaches the packing rains its own). On demand: snakemake --cores 2 sensitivity
 sensitivity:
-  scan: {P_DEM: [6.0, 16.0], max_rounds: 8}   # wider below than the main scan's (a variant may lower P_1/2 far), the same top: at z0 = 5 d a pulse at 15.25 drives overlaps past 0.4 r (docs/paper.md); at most 64 pulses
+  scan: {P_DEM: [6.0, 16.0], max_rounds: 8}   # wider below than the main scan's (a variant may lower P_1/2 far), the same top; at most 64 pulses
   choices:
     pile_height:
       label: "grains in the pile (its height)"
@@ -78,7 +78,7 @@ sensitivity:
                fill: {packing.method: fill, packing.fill.fraction: 0.2}, frictionless: {packing.mu: 0.0}}
     focus_height:
       label: "focus height z0 [d]"
-      values: {z1: {dem.focus.z0: 1.0}, z2.5: {dem.focus.z0: 2.5}, z5: {dem.focus.z0: 5.0}}
+      values: {z1: {dem.focus.z0: 1.0}, z2.5: {dem.focus.z0: 2.5}, z5: {dem.focus.z0: 5.0, scan.P_DEM: [4.0, 14.0]}}   # z5 scans lower: at 15.25 its pulse overlaps grains past the 0.4 r guard (docs/paper.md)
     force_scaling:
       label: "force on a grain of diameter D, (D/d)^k"
       values: {k2: {dem.focus.size_exponent: 2.0}, k3: {dem.focus.size_exponent: 3.0}}

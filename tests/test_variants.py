@@ -52,6 +52,9 @@ def test_the_tiny_variants_their_scan_and_their_seeds():
     study = copy.deepcopy(cfg)
     study["sensitivity"]["scan"] = {"n_pulses": 3}
     assert grains_config.variant_config(study, "T_on-T1")["scan"]["n_pulses"] == 3
+    lower = tiny(choices={"focus_height": {"values": {"z5": {"dem.focus.z0": 5.0, "scan.P_DEM": [0.5, 1.5]}}}})
+    v = grains_config.variant_config(grains_config.validate(lower), "focus_height-z5")
+    assert v["scan"]["P_DEM"] == [0.5, 1.5] and v["scan"]["seeds"] == cfg["scan"]["seeds"]   # its own range
     with pytest.raises(ConfigError, match=r"sensitivity variant 'T_on-T9': must be one of"):
         grains_config.variant_config(cfg, "T_on-T9")
 

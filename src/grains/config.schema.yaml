@@ -431,11 +431,11 @@ properties:
               type: object
               minProperties: 1
               propertyNames: {pattern: "^[A-Za-z0-9_.]+$"}
-              description: "value name (letters, digits, _ and .) -> patch: dotted config keys and what they become"
+              description: "value name (letters, digits, _ and .) -> patch: dotted config keys (dem., packing., pulses., or scan. for the variant's own scan) and what they become"
               additionalProperties:
                 type: object
                 minProperties: 1
-                propertyNames: {pattern: "^(dem|packing|pulses)\\.[A-Za-z0-9_.]+$"}
+                propertyNames: {pattern: "^(dem|packing|pulses|scan)\\.[A-Za-z0-9_.]+$"}
   tradeoff:
     type: object
     additionalProperties: false

@@ -3,7 +3,7 @@
 The ``sensitivity`` section of a config names choices the paper leaves open (the pile's height, the
 packing's preparation, where and how the force acts, the tangential law, the walls, T_on, the rest
 test), each with values; a value is a patch, a mapping of dotted config keys to what they become
-(``{"dem.focus.z0": 1.0}``). A variant is named ``<choice>-<value>`` and its configuration is the
+(``{"dem.focus.z0": 1.0}``; a ``scan.`` key gives the variant its own scan range). A variant is named ``<choice>-<value>`` and its configuration is the
 config with its patch applied, its scan section from ``sensitivity.scan`` (over the config's own) and
 its series of ``sensitivity.statistics.rest_states`` pulses (the one run at its own threshold),
 validated like any config (grains.config.variant_config). A variant whose patch reaches the packing (``dem.grains``, ``dem.box``,
