@@ -40,6 +40,20 @@ def test_which_patches_reach_the_packing(patch, reaches):
     assert variants.changes_packing(patch) is reaches
 
 
+def test_variants_that_change_the_packing_alike_share_its_packings():
+    """The pair of a preparation and a focus height is scanned on the preparation's packings; a variant
+    that reaches the packing in its own way rains its own; one that does not, the main workflow's."""
+    cfg = grains_config.validate(tiny(choices={
+        "preparation": {"values": {"frictionless": {"packing.mu": 0.0}, "fill": {"packing.method": "fill"}}},
+        "focus_height": {"values": {"z1": {"dem.focus.z0": 1.0}}},
+        "pairs": {"values": {"frictionless_z1": {"dem.focus.z0": 1.0, "packing.mu": 0.0},
+                             "fill_z1": {"packing.method": "fill", "packing.mu": 0.0, "dem.focus.z0": 1.0}}}}))
+    owners = {name: variants.packing_owner(cfg, name) for name in variants.variants(cfg)}
+    assert owners == {"preparation-frictionless": "preparation-frictionless", "preparation-fill": "preparation-fill",
+                      "focus_height-z1": variants.BASE, "pairs-frictionless_z1": "preparation-frictionless",
+                      "pairs-fill_z1": "pairs-fill_z1"}
+
+
 def test_the_tiny_variants_their_scan_and_their_seeds():
     """Four variants named choice-value in the config's order; each variant's scan is the config's with the
     study's overrides, on the study's seeds, and its config has no sensitivity section of its own."""

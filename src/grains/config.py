@@ -283,7 +283,7 @@ def _sensitivity_problems(config: dict, variants: bool) -> list[str]:
         return ["sensitivity: needs the scan section it varies (each variant's threshold is a scan)"]
     table = study.variants(config)
     problems = []
-    reused = [name for name, (_, _, patch) in table.items() if not study.changes_packing(patch)]
+    reused = [name for name in table if study.packing_owner(config, name) == study.BASE]
     outside = [s for s in study.seeds(config) if s not in config["packing"]["seeds"]]
     if reused and outside:
         problems.append(f"sensitivity.seeds = {study.seeds(config)}: must be each one of packing.seeds = "

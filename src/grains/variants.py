@@ -7,8 +7,10 @@ test), each with values; a value is a patch, a mapping of dotted config keys to 
 config with its patch applied, its scan section from ``sensitivity.scan`` (over the config's own) and
 its series of ``sensitivity.statistics.rest_states`` pulses (the one run at its own threshold),
 validated like any config (grains.config.variant_config). A variant whose patch reaches the packing (``dem.grains``, ``dem.box``,
-``dem.contact``, ``dem.numerics`` or ``packing``) rains its own packings from ``sensitivity.seeds``;
-one that changes only the force or the pulses starts from the main workflow's packings. The config's
+``dem.contact``, ``dem.numerics`` or ``packing``) rains its own packings from ``sensitivity.seeds``,
+unless a variant before it in the study changes the packing in the same way (the pair of a preparation
+and a focus height is scanned on the preparation's packings); one that changes only the force or the
+pulses starts from the main workflow's packings. The config's
 own value of every choice is the main workflow's scan itself (results/scan/threshold.nc).
 """
 
@@ -35,6 +37,22 @@ def changes_packing(patch: dict) -> bool:
     """Whether a patch reaches what a packing is made with (its grains, box, contact law, numerics or
     preparation), so that the variant needs packings of its own."""
     return any(key.startswith(PACKING_PARTS) for key in patch)
+
+
+def packing_patch(patch: dict) -> dict:
+    """The part of a patch that reaches the packing (the keys :func:`changes_packing` looks for)."""
+    return {key: value for key, value in patch.items() if key.startswith(PACKING_PARTS)}
+
+
+def packing_owner(config: dict, variant: str) -> str:
+    """The variant whose packings ``variant`` is scanned on: ``base`` (the main workflow's) where its patch
+    does not reach the packing, else the first variant of the study whose patch reaches it the same way
+    (``variant`` itself when none before it does): the same seeds and settings rain the same packings."""
+    table = variants(config)
+    mine = packing_patch(table[variant][2])
+    if not mine:
+        return BASE
+    return next(name for name, (_, _, patch) in table.items() if packing_patch(patch) == mine)
 
 
 def patched(config: dict, patch: dict, where: str) -> dict:

@@ -270,11 +270,12 @@ def variant_job(stage, key):
 
 
 def variant_packing(wildcards):
-    """The variant's own packing where its patch reaches the packing, else the main workflow's."""
-    _, _, patch = grains_variants.variants(config)[wildcards.variant]
-    if grains_variants.changes_packing(patch):
-        return f"results/sensitivity/{wildcards.variant}/packing/seed{wildcards.seed}.nc"
-    return f"results/packing/seed{wildcards.seed}.nc"
+    """The packing the variant is scanned on: its own, or the first variant's made the same way, where its
+    patch reaches the packing, else the main workflow's (grains.variants.packing_owner)."""
+    owner = grains_variants.packing_owner(config, wildcards.variant)
+    if owner == grains_variants.BASE:
+        return f"results/packing/seed{wildcards.seed}.nc"
+    return f"results/sensitivity/{owner}/packing/seed{wildcards.seed}.nc"
 
 
 def variant_chains_before(wildcards):
