@@ -2,7 +2,8 @@
 (``results/benchmarks/<rule>/*.tsv``: wall seconds, CPU seconds, peak RSS) and the ``cost`` attribute
 of the DEM outputs (grain-steps, CPU seconds: the grain-steps per CPU second the jobs logged). Prints
 one row per rule (jobs, wall and CPU seconds summed, the longest job, peak RSS, grain-steps/s), the
-totals, and the machine. Asserts nothing.
+totals, and the machine; where the run holds the sensitivity study's jobs, the CPU time of each variant
+(its packings, its scan's chains, designs and threshold, its series) and of each choice. Asserts nothing.
 
     python benchmarks/run_costs.py [--results results]
 """
@@ -12,6 +13,7 @@ from __future__ import annotations
 import argparse
 import csv
 import json
+import re
 import sys
 from pathlib import Path
 
@@ -35,6 +37,40 @@ def benchmarks(results: Path) -> dict[str, list[dict]]:
             rows = list(csv.DictReader(fh, delimiter="\t"))
         out.setdefault(tsv.parent.name, []).extend(rows)
     return out
+
+
+# a sensitivity job's benchmark file: <variant>[_round<r>[_P<amplitude>]][_seed<k>].tsv
+VARIANT_JOB = re.compile(r"(?P<variant>.+?)(?:_round\d+(?:_P[\d.]+)?)?(?:_seed\d+)?")
+STUDY_PARTS = {"sensitivity_packing": "packings", "sensitivity_chain": "scan", "sensitivity_design": "scan",
+               "sensitivity_threshold": "scan", "sensitivity_series": "series"}
+
+
+def study_costs(results: Path) -> dict[str, dict[str, float]]:
+    """{variant: {"packings", "scan", "series": CPU s}} of the sensitivity study's jobs in ``results``."""
+    out = {}
+    for rule, part in STUDY_PARTS.items():
+        for tsv in sorted((results / "benchmarks" / rule).glob("*.tsv")):
+            variant = VARIANT_JOB.fullmatch(tsv.stem)["variant"]
+            with open(tsv) as fh:
+                cpu = sum(float(r["cpu_time"]) for r in csv.DictReader(fh, delimiter="\t"))
+            row = out.setdefault(variant, dict.fromkeys(("packings", "scan", "series"), 0.0))
+            row[part] += cpu
+    return out
+
+
+def print_study_costs(costs: dict[str, dict[str, float]]) -> None:
+    print("\n| variant | packings CPU s | scan CPU s | series CPU s | all CPU s | core-h |")
+    print("|---|---|---|---|---|---|")
+    choices = {}
+    for variant, row in sorted(costs.items()):
+        total = sum(row.values())
+        choices[variant.split("-")[0]] = choices.get(variant.split("-")[0], 0.0) + total
+        print(f"| {variant} | {row['packings']:.0f} | {row['scan']:.0f} | {row['series']:.0f} | {total:.0f} | "
+              f"{total / 3600:.2f} |")
+    print(f"| all | | | | {sum(choices.values()):.0f} | {sum(choices.values()) / 3600:.2f} |")
+    print("\n| choice | CPU s | core-h |\n|---|---|---|")
+    for choice, total in choices.items():
+        print(f"| {choice} | {total:.0f} | {total / 3600:.2f} |")
 
 
 def grain_steps_per_s(results: Path, rule: str) -> str:
@@ -65,6 +101,9 @@ def main():
         print(f"| {rule} | {len(rows)} | {sum(s):.0f} | {max(s):.0f} | {sum(c):.0f} | {rss:.0f} | "
               f"{grain_steps_per_s(args.results, rule)} |")
     print(f"| all | | {wall:.0f} | | {cpu:.0f} | | |")
+    costs = study_costs(args.results)
+    if costs:
+        print_study_costs(costs)
 
 
 if __name__ == "__main__":

@@ -9,10 +9,12 @@ sensitivity:
   choices:
     pile_height:
       label: "grains in the pile (its height)"
-      values: {n4000: {dem.grains.n: 4000}, n5500: {dem.grains.n: 5500}}
+      values: {n4000: {dem.grains.n: 4000}, n5500: {dem.grains.n: 5500},
+               n10000: {dem.grains.n: 10000, dem.box.L_z: 62.0}}
     preparation:
       label: "preparation of the packing"
-      values: {fill: {packing.method: fill, packing.fill.fraction: 0.2}, frictionless: {packing.mu: 0.0}}
+      values: {slow_rain: {packing.rain.fraction: 0.05}, fast_rain: {packing.rain.fraction: 0.3},
+               fill: {packing.method: fill, packing.fill.fraction: 0.2}, frictionless: {packing.mu: 0.0}}
     focus_height:
       label: "focus height z0 [d]"
       values: {z1: {dem.focus.z0: 1.0}, z2.5: {dem.focus.z0: 2.5}, z5: {dem.focus.z0: 5.0, scan.P_DEM: [4.0, 14.0]}}
@@ -31,9 +33,6 @@ sensitivity:
     T_on:
       label: "T_on [sqrt(d/g)]"
       values: {T5: {pulses.T_on: 5.0}, T20: {pulses.T_on: 20.0}}
-    rest_test:
-      label: "rest test between pulses"
-      values: {strict: {pulses.rest.max_speed: 5.0e-3, pulses.rest.ke_per_grain: 1.0e-7}}
     pairs:
       label: "two choices at once"
       values: {frictionless_z2.5: {packing.mu: 0.0, dem.focus.z0: 2.5}}

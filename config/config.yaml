@@ -96,5 +96,5 @@ sensitivity:
       values: {T5: {pulses.T_on: 5.0}, T20: {pulses.T_on: 20.0}}
     rest_test:
       label: "rest test between pulses"
-      values: {strict: {pulses.rest.max_speed: 5.0e-3, pulses.rest.ke_per_grain: 1.0e-7}}
+      values: {strict_energy: {pulses.rest.ke_per_grain: 1.0e-7}}   # ten times stricter in energy; not also in speed: a grain rolling on the floor at 0.0057 holds its speed (docs/paper.md)
 publish: {folder: results/paper-scene}   # the figures and their small datasets, committed (README)

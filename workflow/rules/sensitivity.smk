@@ -92,6 +92,7 @@ rule sensitivity_threshold:
         "results/logs/sensitivity_threshold/{variant}.log",
     benchmark:
         "results/benchmarks/sensitivity_threshold/{variant}.tsv"
+    priority: PRIORITY["scan"]  # a few seconds that end a variant's scan: not left until no chain is ready
     threads: 1
     resources:
         mem_mb=LIGHT_JOB["mem_mb"],
