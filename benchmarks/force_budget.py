@@ -48,18 +48,16 @@ def rows(config: dict, results: Path) -> list[str]:
     names = [variants.BASE, *variants.variants(config)]
     for name in names:
         if name == variants.BASE:
-            cfg, folder, owner = config, results / "scan", variants.BASE
+            cfg, folder = config, results / "scan"
         else:
             cfg, folder = grains_config.variant_config(config, name), results / "sensitivity" / name
-            owner = variants.packing_owner(config, name)
         if not (folder / "threshold.nc").is_file():
             continue
         t = io.read(folder / "threshold.nc")
         P, lo, hi = float(t.P_half), float(t.posterior_low_after[-1]), float(t.posterior_high_after[-1])
         params = DEMParams.from_dict(cfg["dem"])
         for seed in variants.seeds(config):
-            made = results if owner == variants.BASE else results / "sensitivity" / owner
-            packing = io.read(made / "packing" / f"seed{seed}.nc")
+            packing = io.read(variants.packing_file(config, name, seed, str(results)))
             top = float(np.percentile(packing.x.values[:, 2] + packing.radius.values, 99))
             rest = static_observables(GrainState.from_dataset(packing), params.box.lower, params.box.upper,
                                       gravity=params.numerics.gravity)

@@ -63,8 +63,8 @@ def print_study_costs(costs: dict[str, dict[str, float]]) -> None:
     print("|---|---|---|---|---|---|")
     choices = {}
     for variant, row in sorted(costs.items()):
-        total = sum(row.values())
-        choices[variant.split("-")[0]] = choices.get(variant.split("-")[0], 0.0) + total
+        total, choice = sum(row.values()), variant.split("-")[0]
+        choices[choice] = choices.get(choice, 0.0) + total
         print(f"| {variant} | {row['packings']:.0f} | {row['scan']:.0f} | {row['series']:.0f} | {total:.0f} | "
               f"{total / 3600:.2f} |")
     print(f"| all | | | | {sum(choices.values()):.0f} | {sum(choices.values()) / 3600:.2f} |")

@@ -68,15 +68,14 @@ def main() -> None:
     args = parser.parse_args()
     config = grains_config.load(*CONFIGS)
     table = RECORD / "sensitivity.nc"
-    stage = stages.stage("sensitivity")
-    stages.run(stage.name, {"thresholds": [str(f) for f in thresholds(config)]}, [str(table)],
-               stage.params(config), {})
+    stage, files = stages.stage("sensitivity"), thresholds(config)
+    stages.run(stage.name, {"thresholds": [str(f) for f in files]}, [str(table)], stage.params(config), {})
     with tempfile.TemporaryDirectory() as tmp:
         stages.plot("fig_sensitivity", [str(table)], Path(tmp) / "fig.pdf", RECORD / "fig_sensitivity.png")
     if args.statistics:
         gathered = gathered_statistics([RECORD / "statistics.nc", *args.statistics])
         io.write(gathered, RECORD / "statistics.nc")
-    print(f"{table}: {table.stat().st_size} bytes, {len(thresholds(config))} rows")
+    print(f"{table}: {table.stat().st_size} bytes, {len(files)} rows")
 
 
 if __name__ == "__main__":

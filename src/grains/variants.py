@@ -3,8 +3,8 @@
 The ``sensitivity`` section of a config names choices the paper leaves open (the pile's height, the
 packing's preparation, where and how the force acts, the tangential law, the walls, T_on, the rest
 test), each with values; a value is a patch, a mapping of dotted config keys to what they become
-(``{"dem.focus.z0": 1.0}``; a ``scan.`` key gives the variant its own scan range). A variant is named ``<choice>-<value>`` and its configuration is the
-config with its patch applied, its scan section from ``sensitivity.scan`` (over the config's own) and
+(``{"dem.focus.z0": 1.0}``; a ``scan.`` key gives the variant its own scan range). A variant is named
+``<choice>-<value>`` and its configuration is the config with its patch applied, its scan section from ``sensitivity.scan`` (over the config's own) and
 its series of ``sensitivity.statistics.rest_states`` pulses (the one run at its own threshold),
 validated like any config (grains.config.variant_config). A variant whose patch reaches the packing (``dem.grains``, ``dem.box``,
 ``dem.contact``, ``dem.numerics`` or ``packing``) rains its own packings from ``sensitivity.seeds``,
@@ -36,11 +36,11 @@ def variants(config: dict) -> dict[str, tuple[str, str, dict]]:
 def changes_packing(patch: dict) -> bool:
     """Whether a patch reaches what a packing is made with (its grains, box, contact law, numerics or
     preparation), so that the variant needs packings of its own."""
-    return any(key.startswith(PACKING_PARTS) for key in patch)
+    return bool(packing_patch(patch))
 
 
 def packing_patch(patch: dict) -> dict:
-    """The part of a patch that reaches the packing (the keys :func:`changes_packing` looks for)."""
+    """The part of a patch that reaches the packing (its keys under PACKING_PARTS)."""
     return {key: value for key, value in patch.items() if key.startswith(PACKING_PARTS)}
 
 
@@ -53,6 +53,14 @@ def packing_owner(config: dict, variant: str) -> str:
     if not mine:
         return BASE
     return next(name for name, (_, _, patch) in table.items() if packing_patch(patch) == mine)
+
+
+def packing_file(config: dict, variant: str, seed: int, results: str = "results") -> str:
+    """The packing file of seed ``seed`` that ``variant`` (or ``base``) is scanned on, under ``results``:
+    the main workflow's, or its :func:`packing_owner`'s in the study's folder."""
+    owner = BASE if variant == BASE else packing_owner(config, variant)
+    folder = results if owner == BASE else f"{results}/sensitivity/{owner}"
+    return f"{folder}/packing/seed{seed}.nc"
 
 
 def patched(config: dict, patch: dict, where: str) -> dict:

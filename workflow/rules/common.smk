@@ -272,10 +272,7 @@ def variant_job(stage, key):
 def variant_packing(wildcards):
     """The packing the variant is scanned on: its own, or the first variant's made the same way, where its
     patch reaches the packing, else the main workflow's (grains.variants.packing_owner)."""
-    owner = grains_variants.packing_owner(config, wildcards.variant)
-    if owner == grains_variants.BASE:
-        return f"results/packing/seed{wildcards.seed}.nc"
-    return f"results/sensitivity/{owner}/packing/seed{wildcards.seed}.nc"
+    return grains_variants.packing_file(config, wildcards.variant, wildcards.seed)
 
 
 def variant_chains_before(wildcards):
