@@ -90,7 +90,9 @@ sensitivity:
       values: {none: {dem.contact.damping_t: 0.0}, one: {dem.contact.damping_t: 1.0}}
     wall_friction:
       label: "wall friction mu_wall"
-      values: {rough: {dem.contact.mu_wall: 0.5}}   # not smooth (0): mu_wall is all six walls', the floor's too, and on a frictionless floor the pile does not come to rest after a pulse (docs/paper.md)
+      # rough: all six walls, the floor too. smooth: the side walls and the top only, the floor kept at the
+      # grains' mu (on a frictionless floor the pile does not come to rest after a pulse, docs/paper.md)
+      values: {rough: {dem.contact.mu_wall: 0.5}, smooth: {dem.contact.mu_wall: 0.0, dem.contact.mu_floor: 0.1}}
     T_on:
       label: "T_on [sqrt(d/g)]"
       values: {T5: {pulses.T_on: 5.0}, T20: {pulses.T_on: 20.0}}

@@ -21,6 +21,7 @@ properties:
           e: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.86, description: "restitution [1], in (0, 1]"}
           mu: {type: number, minimum: 0, default: 0.1, description: "Coulomb friction, grains and walls [1], >= 0"}
           mu_wall: {type: [number, "null"], minimum: 0, default: null, description: "Coulomb friction of the grain-wall contacts [1], >= 0 (the cell's walls need not be of the grains' material); null: mu"}
+          mu_floor: {type: [number, "null"], minimum: 0, default: null, description: "Coulomb friction of the grain-floor contacts [1], >= 0 (the experiments' floor is the membrane, their side walls the cell's); null: mu_wall"}
           k_t: {type: [number, "null"], exclusiveMinimum: 0, default: null, description: "tangential stiffness [m g / d]; null: 2/7 k_n"}
           damping_t: {type: number, minimum: 0, default: 0.5, description: "tangential dashpot as a fraction of the normal one [1], >= 0"}
       grains:

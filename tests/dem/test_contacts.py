@@ -12,6 +12,7 @@ from grains.dem.integrate import Simulation
 from grains.dem.kernel_state import Law
 from grains.dem.params import ContactParams
 from grains.dem.scenes import head_on, scene
+from grains.dem.walls import FLOOR
 from tests.helpers import pair_overlap, through_contact
 
 E = 0.86
@@ -71,19 +72,23 @@ def _sliding_on_the_floor(u0, r, contact):
     return scene([[-8, 0, z_rest]], [r], v=[[u0, 0, 0]], contact=contact)
 
 
-@pytest.mark.parametrize("mu, mu_wall", [(0.1, None), (0.5, 0.05), (0.02, 0.2)])
-def test_sliding_grain_starts_rolling_at_5_7_of_its_speed(mu, mu_wall):
-    """MFiX DEM04: a grain sliding on the floor decelerates at mu_w g until t_s = 2 u0 / (7 mu_w g),
-    then rolls at u = 5/7 u0 with omega = u / r; mu_w is the walls' friction dem.contact.mu_wall, the
-    grains' mu where that is null (the grains' mu plays no part otherwise). 1 % (the tangential spring
-    rings after sticking with an amplitude of ~mu_w g / omega_t ~ 1e-3 u0)."""
+@pytest.mark.parametrize("mu, mu_wall, mu_floor", [(0.1, None, None), (0.5, 0.05, None), (0.02, 0.2, None),
+                                                   (0.1, 0.0, 0.1), (0.1, 0.5, 0.03)])
+def test_sliding_grain_starts_rolling_at_5_7_of_its_speed(mu, mu_wall, mu_floor):
+    """MFiX DEM04: a grain sliding on the floor decelerates at mu_f g until t_s = 2 u0 / (7 mu_f g),
+    then rolls at u = 5/7 u0 with omega = u / r; mu_f is the floor's friction dem.contact.mu_floor, the
+    walls' dem.contact.mu_wall where that is null, the grains' mu where both are (the grains' mu and,
+    under a mu_floor of its own, the walls' play no part otherwise). 1 % (the tangential spring rings
+    after sticking with an amplitude of ~mu_f g / omega_t ~ 1e-3 u0)."""
     u0, r = 1.0, 0.5
-    mu_w = mu if mu_wall is None else mu_wall
-    sim = _sliding_on_the_floor(u0, r, ContactParams(k_n=K_N, e=E, mu=mu, mu_wall=mu_wall))
+    mu_f = mu_floor if mu_floor is not None else mu if mu_wall is None else mu_wall
+    contact = ContactParams(k_n=K_N, e=E, mu=mu, mu_wall=mu_wall, mu_floor=mu_floor)
+    assert contact.floor_friction == mu_f
+    sim = _sliding_on_the_floor(u0, r, contact)
     dt = sim.params.numerics.dt
-    t_s = 2 * u0 / (7 * mu_w)
+    t_s = 2 * u0 / (7 * mu_f)
     sim.advance(int(round(0.5 * t_s / dt)))
-    assert sim.v[0, 0] == pytest.approx(u0 - mu_w * 0.5 * t_s, rel=1e-2)
+    assert sim.v[0, 0] == pytest.approx(u0 - mu_f * 0.5 * t_s, rel=1e-2)
     slip_end = None
     while sim.t < 1.5 * t_s:
         sim.advance(1)
@@ -106,25 +111,28 @@ def test_a_grain_slides_on_a_frictionless_floor_at_constant_speed():
     assert not np.any(sim.w)
 
 
-def test_grain_contacts_keep_mu_where_the_walls_have_their_own(settled):
-    """mu = 0.3 between grains, mu_wall = 0.05 on the walls, in the test packing stirred by a focused
-    force of 40 m g: over 10 samples 100 steps apart, the largest |F_t| / |F_n| of the grain-grain
-    contacts is mu and that of the grain-wall contacts mu_wall, to rounding (1e-9): sliding contacts
-    of each kind sit on their own Coulomb cap (were the walls' friction to reach the pairs, or the
-    grains' the walls, one of the two would be off by a factor of 6)."""
-    contact = ContactParams(mu=0.3, mu_wall=0.05)
+def test_grain_contacts_keep_mu_where_the_walls_and_the_floor_have_their_own(settled):
+    """mu = 0.3 between grains, mu_wall = 0.05 on the side walls, mu_floor = 0.15 on the floor, in the
+    test packing stirred by a focused force of 40 m g: over 10 samples 100 steps apart, the largest
+    |F_t| / |F_n| of the grain-grain contacts is mu, that of the side-wall contacts mu_wall and that of
+    the floor contacts mu_floor, to rounding (1e-9): sliding contacts of each kind sit on their own
+    Coulomb cap (were one kind's friction to reach another's, one of the three would be off by a
+    factor of 2 to 6)."""
+    contact = ContactParams(mu=0.3, mu_wall=0.05, mu_floor=0.15)
     sim = Simulation(dataclasses.replace(settled.params, contact=contact), settled.state())
     sim.F = 40.0
-    pair_ratio, wall_ratio = 0.0, 0.0
+    pair_ratio, side_ratio, floor_ratio = 0.0, 0.0, 0.0
     for _ in range(10):
         sim.advance(100)
         state = sim.state()
         pair_ratio = max(pair_ratio, np.max(_coulomb_ratios(state.contact_force, sim.x[state.contact_i]
                                                             - sim.x[state.contact_j])))
-        wall_ratio = max(wall_ratio, np.max(_coulomb_ratios(state.wall_force.reshape(-1, 3),
-                                                            np.tile(WALL_NORMALS, (sim.n, 1)))))
+        wall = _coulomb_ratios(state.wall_force.reshape(-1, 3), np.tile(WALL_NORMALS, (sim.n, 1))).reshape(sim.n, 6)
+        floor_ratio = max(floor_ratio, np.max(wall[:, FLOOR]))
+        side_ratio = max(side_ratio, np.max(np.delete(wall, FLOOR, axis=1)))
     assert pair_ratio == pytest.approx(contact.mu, rel=1e-9)
-    assert wall_ratio == pytest.approx(contact.mu_wall, rel=1e-9)
+    assert side_ratio == pytest.approx(contact.mu_wall, rel=1e-9)
+    assert floor_ratio == pytest.approx(contact.mu_floor, rel=1e-9)
 
 
 def _coulomb_ratios(force, normal) -> np.ndarray:
@@ -203,7 +211,7 @@ def test_a_contact_gets_the_same_result_in_any_place_of_a_batch():
     rows[forces.ETA] = rng.uniform(1.0, 10.0, forces.CHUNK)
     rows[forces.XI0:forces.XI2 + 1] = rng.normal(0.0, 1e-3, (3, forces.CHUNK))
     c = ContactParams(k_n=K_N, e=E, mu=0.3)
-    law = Law(dt=5.0e-4, k_n=c.k_n, k_t=c.k_tangential, damping_t=c.damping_t, mu=c.mu, mu_wall=c.mu,
+    law = Law(dt=5.0e-4, k_n=c.k_n, k_t=c.k_tangential, damping_t=c.damping_t, mu=c.mu, mu_wall=c.mu, mu_floor=c.mu,
               max_overlap=0.25)
     alone = []
     for k in range(forces.CHUNK):

@@ -72,6 +72,8 @@ def test_grain_outside_the_box_and_bad_thread_counts_are_refused():
     ({"focus": {"size_exponent": -0.5}}, r"dem.focus.size_exponent = -0.5: must be in \[0, 3\]"),
     ({"contact": {"mu_wall": -0.1}}, r"dem.contact.mu_wall = -0.1: must be >= 0"),
     ({"contact": {"mu_wall": "0.2"}}, r"dem.contact.mu_wall = '0.2': must be a finite number"),
+    ({"contact": {"mu_floor": -0.1}}, r"dem.contact.mu_floor = -0.1: must be >= 0"),
+    ({"contact": {"mu_floor": float("nan")}}, r"dem.contact.mu_floor = nan: must be a finite number"),
 ])
 def test_focus_and_wall_friction_out_of_range_are_refused(dem, pattern):
     """Each refusal is one line naming the field and the value."""
@@ -101,4 +103,5 @@ def test_the_new_keys_default_to_the_papers_model():
     params = DEMParams.from_dict({})
     assert (params.focus.z0, params.focus.size_exponent) == (0.0, 0.0)
     assert params.contact.mu_wall is None and params.contact.wall_friction == params.contact.mu
+    assert params.contact.mu_floor is None and params.contact.floor_friction == params.contact.mu
     assert PackingParams.from_dict({"rest": {}, "seeds": [1]}) == PackingParams(method="rain", mu=None)

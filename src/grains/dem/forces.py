@@ -25,7 +25,7 @@ from numba import njit, prange
 from grains.dem._jit import INLINE, KERNEL
 from grains.dem.body_forces import focused_force, weight
 from grains.dem.contacts import contact_force
-from grains.dem.walls import N_WALLS, wall_gap
+from grains.dem.walls import FLOOR, N_WALLS, wall_gap
 
 
 # Per-grain status codes written by the kernels (0: fine).
@@ -325,9 +325,9 @@ def body_and_walls(i, grains, walls, law, body):
     """Force and torque on grain i from its body forces, then walls 0-5: (f0, f1, f2, t0, t1, t2)
     [m g], [m g d].
 
-    Runs the contact law of each touching wall, with the walls' friction law.mu_wall: updates its
-    spring wxi (row 6 i + k) and its force wf in place. Flags status[i] on a wall overlap beyond
-    max_overlap x the radius.
+    Runs the contact law of each touching wall, with friction law.mu_floor on the floor and law.mu_wall
+    on the five others: updates its spring wxi (row 6 i + k) and its force wf in place. Flags
+    status[i] on a wall overlap beyond max_overlap x the radius.
     """
     x = grains.x
     v = grains.v
@@ -362,7 +362,7 @@ def body_and_walls(i, grains, walls, law, body):
             _, g0, g1, g2, c0, c1, c2, wxi[q, 0], wxi[q, 1], wxi[q, 2] = contact_force(
                 wxi[q, 0], wxi[q, 1], wxi[q, 2], n0, n1, n2, delta, gap, 0.0, v[i, 0], v[i, 1], v[i, 2],
                 w[i, 0], w[i, 1], w[i, 2], 0.0, 0.0, 0.0, law.dt, law.k_n, eta_n, law.k_t,
-                law.damping_t * eta_n, law.mu_wall)
+                law.damping_t * eta_n, law.mu_floor if k == FLOOR else law.mu_wall)
             wf[q, 0] = g0
             wf[q, 1] = g1
             wf[q, 2] = g2

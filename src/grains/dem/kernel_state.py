@@ -114,8 +114,8 @@ class Law(NamedTuple):
     """The contact law's constants (grains.dem.contacts) and the time step.
 
     dt [sqrt(d/g)]; k_n, k_t [m g / d] normal and tangential stiffness; damping_t [1] tangential
-    dashpot as a fraction of the normal one; mu, mu_wall [1] Coulomb friction of the grain-grain and
-    the grain-wall contacts; max_overlap [1] the overlap guard, as a fraction of the smaller radius.
+    dashpot as a fraction of the normal one; mu, mu_wall, mu_floor [1] Coulomb friction of the
+    grain-grain, the grain-wall (side walls and top) and the grain-floor contacts; max_overlap [1] the overlap guard, as a fraction of the smaller radius.
     """
 
     dt: float
@@ -124,6 +124,7 @@ class Law(NamedTuple):
     damping_t: float
     mu: float
     mu_wall: float
+    mu_floor: float
     max_overlap: float
 
     @classmethod
@@ -131,7 +132,8 @@ class Law(NamedTuple):
         """The law of a run's parameters."""
         c, nm = params.contact, params.numerics
         return cls(dt=float(nm.dt), k_n=float(c.k_n), k_t=float(c.k_tangential), damping_t=float(c.damping_t),
-                   mu=float(c.mu), mu_wall=c.wall_friction, max_overlap=float(nm.max_overlap))
+                   mu=float(c.mu), mu_wall=c.wall_friction, mu_floor=c.floor_friction,
+                   max_overlap=float(nm.max_overlap))
 
 
 class Body(NamedTuple):

@@ -37,7 +37,8 @@ class ContactParams:
     oscillation frequencies of a solid sphere); damping_t [1] tangential dashpot as a fraction
     of the normal one of the same contact (LAMMPS gran/hooke/history uses 1/2); mu_wall [1]
     Coulomb friction of the grain-wall contacts, mu when None (the cell's walls need not be of
-    the grains' material).
+    the grains' material); mu_floor [1] that of the floor (the bottom wall) alone, mu_wall when
+    None (the experiments' floor is the membrane the ultrasound crosses, their side walls the cell's).
     """
 
     k_n: float = 1.0e4
@@ -46,6 +47,7 @@ class ContactParams:
     k_t: float | None = None
     damping_t: float = 0.5
     mu_wall: float | None = None
+    mu_floor: float | None = None
 
     def __post_init__(self):
         _require(_number("dem.contact.k_n", self.k_n) > 0, "dem.contact.k_n", self.k_n, "> 0")
@@ -58,6 +60,9 @@ class ContactParams:
         if self.mu_wall is not None:
             _require(_number("dem.contact.mu_wall", self.mu_wall) >= 0, "dem.contact.mu_wall", self.mu_wall,
                      ">= 0 (or null)")
+        if self.mu_floor is not None:
+            _require(_number("dem.contact.mu_floor", self.mu_floor) >= 0, "dem.contact.mu_floor",
+                     self.mu_floor, ">= 0 (or null)")
 
     @property
     def k_tangential(self) -> float:
@@ -68,6 +73,11 @@ class ContactParams:
     def wall_friction(self) -> float:
         """Coulomb friction of the grain-wall contacts [1]: mu_wall, or mu."""
         return float(self.mu if self.mu_wall is None else self.mu_wall)
+
+    @property
+    def floor_friction(self) -> float:
+        """Coulomb friction of the grain-floor contacts [1]: mu_floor, or the walls' friction."""
+        return self.wall_friction if self.mu_floor is None else float(self.mu_floor)
 
     def normal_damping(self, m_eff: float) -> float:
         """eta_n = 2 beta sqrt(m_eff k_n) with which the damped spring, integrated exactly, rebounds
@@ -418,15 +428,16 @@ class PackingParams:
 
 
 def with_friction(params: DEMParams, mu: float | None) -> DEMParams:
-    """params with Coulomb friction mu [1] on every contact, grains and walls; params itself for None."""
+    """params with Coulomb friction mu [1] on every contact, grains, walls and floor; params itself for None."""
     if mu is None:
         return params
-    return dataclasses.replace(params, contact=dataclasses.replace(params.contact, mu=mu, mu_wall=None))
+    return dataclasses.replace(params, contact=dataclasses.replace(params.contact, mu=mu, mu_wall=None,
+                                                                   mu_floor=None))
 
 
 def same_friction(a: ContactParams, b: ContactParams) -> bool:
-    """Whether two contact laws have the same grain-grain and grain-wall friction."""
-    return a.mu == b.mu and a.wall_friction == b.wall_friction
+    """Whether two contact laws have the same grain-grain, grain-wall and grain-floor friction."""
+    return a.mu == b.mu and a.wall_friction == b.wall_friction and a.floor_friction == b.floor_friction
 
 
 def draw_diameters(grains: GrainParams, rng: np.random.Generator) -> np.ndarray:

@@ -13,6 +13,7 @@ from grains.dem._jit import INLINE
 
 N_WALLS = 6
 NAMES = ("x_low", "x_high", "y_low", "y_high", "bottom", "top")
+FLOOR = NAMES.index("bottom")   # the wall with friction dem.contact.mu_floor; the others have mu_wall
 
 
 @njit(**INLINE)
