@@ -91,8 +91,11 @@ sensitivity:
     wall_friction:
       label: "wall friction mu_wall"
       # rough: all six walls, the floor too. smooth: the side walls and the top only, the floor kept at the
-      # grains' mu (on a frictionless floor the pile does not come to rest after a pulse, docs/paper.md)
-      values: {rough: {dem.contact.mu_wall: 0.5}, smooth: {dem.contact.mu_wall: 0.0, dem.contact.mu_floor: 0.1}}
+      # grains' mu (on a frictionless floor the pile does not come to rest after a pulse); its piles slip on
+      # along the smooth walls for more than 100 sqrt(d/g) after a pulse, so it may wait 400 (a timeout
+      # only: a pulse at rest within 100 is the same pulse, docs/paper.md)
+      values: {rough: {dem.contact.mu_wall: 0.5},
+               smooth: {dem.contact.mu_wall: 0.0, dem.contact.mu_floor: 0.1, pulses.rest.max_time: 400.0}}
     T_on:
       label: "T_on [sqrt(d/g)]"
       values: {T5: {pulses.T_on: 5.0}, T20: {pulses.T_on: 20.0}}
