@@ -3,7 +3,7 @@
 # order, then the pair), the scans and the statistics at each moving variant's own threshold as shipped.
 #   snakemake --cores 2 sensitivity --configfile config/config.yaml benchmarks/sensitivity_measured.yaml
 #   python benchmarks/sensitivity_table.py      # the tables of docs/paper.md
-# The committed record (benchmarks/records/sensitivity/) was measured in two sessions; its table and figure
+# The committed record (benchmarks/records/sensitivity/) was measured in three sessions; its table and figure
 # are rebuilt from its per-variant thresholds by benchmarks/sensitivity_record.py.
 sensitivity:
   choices:
@@ -29,10 +29,13 @@ sensitivity:
       values: {none: {dem.contact.damping_t: 0.0}, one: {dem.contact.damping_t: 1.0}}
     wall_friction:
       label: "wall friction mu_wall"
-      values: {rough: {dem.contact.mu_wall: 0.5}}   # smooth (0): not at rest after a pulse (docs/paper.md)
+      values: {rough: {dem.contact.mu_wall: 0.5}}   # smooth: not at rest after a pulse within 100 (docs/paper.md)
     T_on:
       label: "T_on [sqrt(d/g)]"
       values: {T5: {pulses.T_on: 5.0}, T20: {pulses.T_on: 20.0}}
+    rest_test:
+      label: "rest test between pulses"
+      values: {strict_energy: {pulses.rest.ke_per_grain: 1.0e-7}}
     pairs:
       label: "two choices at once"
       values: {frictionless_z2.5: {packing.mu: 0.0, dem.focus.z0: 2.5}}
