@@ -34,8 +34,8 @@ def test_a_patch_sets_its_dotted_keys_only():
 
 
 @pytest.mark.parametrize(("patch", "reaches"), [({"dem.grains.n": 4000}, True), ({"packing.mu": 0.0}, True),
-                                                ({"dem.contact.mu_wall": 0.0}, True), ({"dem.contact.mu_floor": 0.1}, True),
-                                                ({"dem.focus.z0": 1.0}, False),
+                                                ({"dem.contact.mu_wall": 0.0}, True),
+                                                ({"dem.contact.mu_floor": 0.1}, True), ({"dem.focus.z0": 1.0}, False),
                                                 ({"pulses.T_on": 5.0}, False)])
 def test_which_patches_reach_the_packing(patch, reaches):
     assert variants.changes_packing(patch) is reaches

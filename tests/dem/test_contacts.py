@@ -12,7 +12,7 @@ from grains.dem.integrate import Simulation
 from grains.dem.kernel_state import Law
 from grains.dem.params import ContactParams
 from grains.dem.scenes import head_on, scene
-from grains.dem.walls import FLOOR
+from grains.dem.walls import FLOOR, N_WALLS
 from tests.helpers import pair_overlap, through_contact
 
 E = 0.86
@@ -127,7 +127,8 @@ def test_grain_contacts_keep_mu_where_the_walls_and_the_floor_have_their_own(set
         state = sim.state()
         pair_ratio = max(pair_ratio, np.max(_coulomb_ratios(state.contact_force, sim.x[state.contact_i]
                                                             - sim.x[state.contact_j])))
-        wall = _coulomb_ratios(state.wall_force.reshape(-1, 3), np.tile(WALL_NORMALS, (sim.n, 1))).reshape(sim.n, 6)
+        wall = _coulomb_ratios(state.wall_force.reshape(-1, 3),
+                               np.tile(WALL_NORMALS, (sim.n, 1))).reshape(sim.n, N_WALLS)
         floor_ratio = max(floor_ratio, np.max(wall[:, FLOOR]))
         side_ratio = max(side_ratio, np.max(np.delete(wall, FLOOR, axis=1)))
     assert pair_ratio == pytest.approx(contact.mu, rel=1e-9)
@@ -211,8 +212,8 @@ def test_a_contact_gets_the_same_result_in_any_place_of_a_batch():
     rows[forces.ETA] = rng.uniform(1.0, 10.0, forces.CHUNK)
     rows[forces.XI0:forces.XI2 + 1] = rng.normal(0.0, 1e-3, (3, forces.CHUNK))
     c = ContactParams(k_n=K_N, e=E, mu=0.3)
-    law = Law(dt=5.0e-4, k_n=c.k_n, k_t=c.k_tangential, damping_t=c.damping_t, mu=c.mu, mu_wall=c.mu, mu_floor=c.mu,
-              max_overlap=0.25)
+    law = Law(dt=5.0e-4, k_n=c.k_n, k_t=c.k_tangential, damping_t=c.damping_t, mu=c.mu, mu_wall=c.mu,
+              mu_floor=c.mu, max_overlap=0.25)
     alone = []
     for k in range(forces.CHUNK):
         one = np.zeros_like(full)
