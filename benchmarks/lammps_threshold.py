@@ -14,10 +14,12 @@ The model, term by term (docs/engine.md):
   e on the mean at dt = 2e-3: docs/engine.md), not clipped at zero (`limit_damping` off);
 - tangential: `linear_history k_t damping_t mu`: Cundall spring with history, dashpot damping_t eta_n,
   spring + dashpot capped at mu |F_n|, spring reset to the capped force;
-- walls: the same law on the six planes (`fix wall/gran`, m_eff = m_i);
-- gravity -z (`fix gravity`); the focused force F exp(-x^2/2s_x^2 - y^2/2s_y^2 - z^2/2s_z^2) e_z on each
-  grain's centre, F = P_DEM^2 m g whatever the grain's mass (`fix addforce` with an atom-style variable),
-  origin at the centre of the bottom wall;
+- walls: the same law on the six planes (`fix wall/gran`, m_eff = m_i), with the friction mu_wall on the
+  four side walls and the top and mu_floor on the bottom wall (`dem.contact`; null: mu_wall, then mu);
+- gravity -z (`fix gravity`); the focused force F (D/d)^k exp(-x^2/2s_x^2 - y^2/2s_y^2 - (z - z0)^2/2s_z^2)
+  e_z on each grain's centre, F = P_DEM^2 m g, k = `dem.focus.size_exponent` (0: the same force whatever
+  the grain), z0 = `dem.focus.z0` (`fix addforce` with an atom-style variable), origin at the centre of the
+  bottom wall;
 - velocity Verlet on translations and rotations, I = 2/5 m r^2 (`fix nve/sphere`).
 
 Subcommands (each prints the machine and the LAMMPS version; asserts nothing):
@@ -108,13 +110,23 @@ def model(cfg: dict, dt: float | None) -> dict:
     dem, p = cfg["dem"], cfg["pulses"]
     c = dem["contact"]
     k_t = c["k_t"] if c.get("k_t") is not None else 2.0 / 7.0 * c["k_n"]
+    mu_wall, mu_floor = wall_friction(c)
+    f = dem["focus"]
     return dict(k_n=float(c["k_n"]), e=float(c["e"]), mu=float(c["mu"]), k_t=float(k_t),
-                damping_t=float(c["damping_t"]), L=(dem["box"]["L_x"], dem["box"]["L_y"], dem["box"]["L_z"]),
-                sigma=(dem["focus"]["sigma_x"], dem["focus"]["sigma_y"], dem["focus"]["sigma_z"]),
+                damping_t=float(c["damping_t"]), mu_wall=mu_wall, mu_floor=mu_floor,
+                L=(dem["box"]["L_x"], dem["box"]["L_y"], dem["box"]["L_z"]),
+                sigma=(f["sigma_x"], f["sigma_y"], f["sigma_z"]), z0=float(f["z0"]), k=float(f["size_exponent"]),
                 g=float(dem["numerics"]["gravity"]), dt=float(dt if dt is not None else dem["numerics"]["dt"]),
                 skin=float(dem["numerics"]["skin"]),
                 T_on=float(p["T_on"]), frame=float(p["frame"]), min_off=float(p["min_off"]),
                 rest=dict(p["rest"]), unjam=dict(p["unjam"]))
+
+
+def wall_friction(contact: dict) -> tuple[float, float]:
+    """(mu_wall, mu_floor) [1]: the side walls' and top's friction, and the floor's; null falls back to
+    mu_wall, and mu_wall to the grains' mu (the engine's ContactParams)."""
+    mu_wall = float(contact["mu"] if contact.get("mu_wall") is None else contact["mu_wall"])
+    return mu_wall, float(mu_wall if contact.get("mu_floor") is None else contact["mu_floor"])
 
 
 def continuous_beta(e: float) -> float:
@@ -128,10 +140,11 @@ def machine() -> str:
     return host.machine({"numpy": np.__version__})
 
 
-def granular_law(m: dict) -> str:
-    """The contact law of grains and walls, as pair_style granular / fix wall/gran arguments."""
+def granular_law(m: dict, mu: float | None = None) -> str:
+    """The contact law as pair_style granular / fix wall/gran arguments, with the friction mu [1] (default
+    the grains')."""
     return (f"hooke {m['k_n']!r} {m['e']!r} tangential linear_history {m['k_t']!r} {m['damping_t']!r} "
-            f"{m['mu']!r} damping coeff_restitution")
+            f"{m['mu'] if mu is None else mu!r} damping coeff_restitution")
 
 
 def _row(values) -> str:
@@ -159,19 +172,22 @@ def start(lammps, m: dict, x, v, w, radius, gravity: bool = True):
         for cmd in ("units lj", "atom_style sphere", "atom_modify map array", "boundary f f f",
                     "comm_modify vel yes", f"read_data {data}"):
             lmp.command(cmd)
-    law = granular_law(m)
+    law, side, floor = granular_law(m), granular_law(m, m["mu_wall"]), granular_law(m, m["mu_floor"])
     for cmd in (f"pair_style granular", f"pair_coeff * * {law}",
                 f"neighbor {m['skin']!r} bin", "neigh_modify delay 0 every 1 check yes",
                 f"timestep {m['dt']!r}",
-                f"fix walls_x all wall/gran granular {law} xplane {-Lx / 2!r} {Lx / 2!r}",
-                f"fix walls_y all wall/gran granular {law} yplane {-Ly / 2!r} {Ly / 2!r}",
-                f"fix walls_z all wall/gran granular {law} zplane 0.0 {Lz!r}",
+                f"fix walls_x all wall/gran granular {side} xplane {-Lx / 2!r} {Lx / 2!r}",
+                f"fix walls_y all wall/gran granular {side} yplane {-Ly / 2!r} {Ly / 2!r}",
+                f"fix floor all wall/gran granular {floor} zplane 0.0 NULL",
+                f"fix top all wall/gran granular {side} zplane NULL {Lz!r}",
                 "fix step all nve/sphere", "thermo_modify lost error", "thermo 0"):
         lmp.command(cmd)
     if gravity:
         lmp.command(f"fix weight all gravity {m['g']!r} vector 0 0 -1")
     sx, sy, sz = m["sigma"]
-    lmp.command(f"variable f_focus atom v_F_amp*exp(-0.5*((x/{sx!r})^2+(y/{sy!r})^2+(z/{sz!r})^2))")
+    size = f"*(2*radius)^{m['k']!r}" if m["k"] != 0 else ""
+    lmp.command(f"variable f_focus atom v_F_amp{size}*exp(-0.5*((x/{sx!r})^2+(y/{sy!r})^2"
+                f"+((z-{m['z0']!r})/{sz!r})^2))")
     lmp.command("variable F_amp equal 0.0")
     return lmp
 
@@ -205,7 +221,9 @@ def check_params(m: dict, params_attr) -> list[str]:
     dem = json.loads(params_attr)["dem"]
     c = dem["contact"]
     k_t = c["k_t"] if c.get("k_t") is not None else 2.0 / 7.0 * c["k_n"]
-    pairs = dict(k_n=c["k_n"], e=c["e"], mu=c["mu"], k_t=k_t, damping_t=c["damping_t"])
+    mu_wall, mu_floor = wall_friction(c)
+    pairs = dict(k_n=c["k_n"], e=c["e"], mu=c["mu"], k_t=k_t, damping_t=c["damping_t"], mu_wall=mu_wall,
+                 mu_floor=mu_floor)
     return [f"{k}: packing {pairs[k]!r}, config {m[k]!r}" for k in pairs if not math.isclose(pairs[k], m[k])]
 
 
@@ -279,13 +297,19 @@ def run_collisions(args, m):
 
 
 def rolling(lammps, m: dict, u: float = 1.0, d: float = 1.0) -> dict:
-    """A grain set sliding at u [sqrt(g d)] on the floor under gravity, no spin: it slides with deceleration
-    mu g until it rolls, at 5/7 u, at t = 2 u / (7 mu g) (a solid sphere, the Coulomb limit of the walls)."""
-    r = 0.5 * d
-    x = np.array([[0.0, 0.0, r - d**3 * m["g"] / m["k_n"]]])       # resting on its static overlap
+    """A grain set sliding along x at u [sqrt(g d)] on the floor under gravity, no spin: it slides with
+    deceleration mu_floor g until it rolls, at 5/7 u, at t = 2 u / (7 mu_floor g) (a solid sphere, the Coulomb
+    limit of the floor; mu_floor = 0 never rolls, so it is refused). It starts 0.5 d from the -x wall and
+    covers 22 u^2 / (49 mu_floor g) by t = 2 t_roll, so u is lowered where the box is too short for that."""
+    if m["mu_floor"] <= 0:
+        raise SystemExit(f"dem.contact.mu_floor = {m['mu_floor']!r}: the rolling check needs a floor with "
+                         "friction, > 0")
+    r, L_x = 0.5 * d, m["L"][0]
+    u = min(u, math.sqrt(49 * m["mu_floor"] * m["g"] * (L_x - 2 * r - 1.0) / 22))
+    x = np.array([[-L_x / 2 + r + 0.5, 0.0, r - d**3 * m["g"] / m["k_n"]]])       # resting on its static overlap
     lmp = start(lammps, m, x, np.array([[u, 0.0, 0.0]]), np.zeros((1, 3)), np.array([r]))
     lmp.command("run 0")
-    t_roll_closed = 2 * u / (7 * m["mu"] * m["g"])
+    t_roll_closed = 2 * u / (7 * m["mu_floor"] * m["g"])
     t, t_roll, chunk = 0.0, None, 5
     while t < 2 * t_roll_closed:
         lmp.command(f"run {chunk} pre no post no")
@@ -295,10 +319,11 @@ def rolling(lammps, m: dict, u: float = 1.0, d: float = 1.0) -> dict:
         if t_roll is None and abs(slip) < 1e-3 * u:
             t_roll = t
     lmp.close()
-    print(f"sliding grain (d = {d:g}) on the floor, u = {u:g}: rolls at v = {v[0]:.5f} u (closed form 5/7 = "
-          f"{5 / 7:.5f}), from t = {t_roll:.3f} (closed form {t_roll_closed:.4f}, slip below 1e-3 u, sampled every "
-          f"{chunk * m['dt']:g}); spin {w[1] * r:.5f}")
-    return dict(v_final=float(v[0]), spin_final=float(w[1] * r), t_roll=t_roll, t_roll_closed=t_roll_closed)
+    print(f"sliding grain (d = {d:g}) on the floor (mu_floor {m['mu_floor']:g}), u = {u:.5g}: rolls at v = "
+          f"{v[0] / u:.5f} u (closed form 5/7 = {5 / 7:.5f}), from t = {t_roll:.3f} (closed form "
+          f"{t_roll_closed:.4f}, slip below 1e-3 u, sampled every {chunk * m['dt']:g}); spin {w[1] * r / u:.5f} u")
+    return dict(u=u, v_final=float(v[0] / u), spin_final=float(w[1] * r / u), t_roll=t_roll,
+                t_roll_closed=t_roll_closed)
 
 
 # ------------------------------------------------------------------ packing at rest
@@ -448,8 +473,9 @@ def main():
     started = datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds")
     print(f"{started}; {machine()}; LAMMPS {version} (GRANULAR {'yes' if granular else 'NO'}), "
           f"lammps module {lammps.__version__}")
-    print(f"model: {granular_law(m)}; walls the same; gravity {m['g']:g}; focus sigma {m['sigma']}; "
-          f"dt {m['dt']:g}; skin {m['skin']:g}")
+    print(f"model: {granular_law(m)}; walls mu {m['mu_wall']:g}, floor mu {m['mu_floor']:g}; gravity "
+          f"{m['g']:g}; focus sigma {m['sigma']}, z0 {m['z0']:g}, size exponent {m['k']:g}; dt {m['dt']:g}; "
+          f"skin {m['skin']:g}")
     result = {"collisions": run_collisions, "rest": run_rest, "pulses": run_pulses}[args.what](args, m)
     if args.save is not None:
         args.save.write_text(json.dumps(dict(started=started, machine=machine(), lammps=version, model=m,
