@@ -30,6 +30,9 @@ Subcommands (each prints the machine and the LAMMPS version; asserts nothing):
         --P-DEM 11 --pulses 8 [--dt 2e-3] [--save out.json]
     python benchmarks/lammps_threshold.py pool out1.json out2.json     # phi pooled over runs
 
+Each of the first three takes --variant <choice>-<value>: one variant of the config's sensitivity study, its
+patch set over the config (the packing is then the variant's, results/sensitivity/<variant>/packing/).
+
 ``collisions``: head-on collisions of two grains and of a grain on the floor, no gravity, over entry
 phases: restitution and contact time against the closed forms. ``rest``: the packing with no force for
 --time: largest displacement. ``pulses``: N pulses at P_DEM one after the other from the packing, each: force
@@ -103,6 +106,24 @@ def load_config(paths) -> dict:
     for path in paths:
         cfg = _merge(cfg, yaml.safe_load(Path(path).read_text()) or {})
     return cfg
+
+
+def with_variant(cfg: dict, variant: str | None) -> dict:
+    """The config with the dotted keys of one sensitivity variant set (`sensitivity.choices.<choice>.values.
+    <value>`, named `<choice>-<value>` as in results/sensitivity/); unchanged for None."""
+    if variant is None:
+        return cfg
+    table = {f"{c}-{v}": patch for c, node in cfg.get("sensitivity", {}).get("choices", {}).items()
+             for v, patch in node["values"].items()}
+    if variant not in table:
+        raise SystemExit(f"--variant {variant!r}: must be one of {', '.join(table) or '(the config has none)'}")
+    out = json.loads(json.dumps(cfg))
+    for key, value in table[variant].items():
+        node, *path = out, *key.split(".")
+        for part in path[:-1]:
+            node = node.setdefault(part, {})
+        node[path[-1]] = value
+    return out
 
 
 def model(cfg: dict, dt: float | None) -> dict:
@@ -451,6 +472,8 @@ def main():
         p = sub.add_parser(name)
         p.add_argument("--config", nargs="+", default=[str(ROOT / "config" / "config.yaml")])
         p.add_argument("--dt", type=float, default=None, help="time step [sqrt(d/g)]; default the config's")
+        p.add_argument("--variant", default=None, help="a variant of the config's sensitivity study, e.g. "
+                       "wall_friction-smooth: its patch over the config")
         p.add_argument("--save", type=Path, default=None, help="write the results as JSON")
         if name != "collisions":
             p.add_argument("--packing", type=Path, required=True)
@@ -464,7 +487,7 @@ def main():
     if args.what == "pool":
         run_pool(args)
         return
-    m = model(load_config(args.config), args.dt)
+    m = model(with_variant(load_config(args.config), args.variant), args.dt)
     lammps = _load_lammps()
     probe = lammps.lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
     version = probe.version()
