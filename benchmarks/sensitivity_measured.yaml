@@ -3,7 +3,7 @@
 # order, then the pair), the scans and the statistics at each moving variant's own threshold as shipped.
 #   snakemake --cores 2 sensitivity --configfile config/config.yaml benchmarks/sensitivity_measured.yaml
 #   python benchmarks/sensitivity_table.py      # the tables of docs/paper.md
-# The committed record (benchmarks/records/sensitivity/) was measured in three sessions; its table and figure
+# The committed record (benchmarks/records/sensitivity/) was measured in four sessions; its table and figure
 # are rebuilt from its per-variant thresholds by benchmarks/sensitivity_record.py.
 sensitivity:
   choices:
@@ -29,7 +29,8 @@ sensitivity:
       values: {none: {dem.contact.damping_t: 0.0}, one: {dem.contact.damping_t: 1.0}}
     wall_friction:
       label: "wall friction mu_wall"
-      values: {rough: {dem.contact.mu_wall: 0.5}}   # smooth: not at rest after a pulse within 100 (docs/paper.md)
+      values: {rough: {dem.contact.mu_wall: 0.5},
+               smooth: {dem.contact.mu_wall: 0.0, dem.contact.mu_floor: 0.1, pulses.rest.max_time: 400.0}}
     T_on:
       label: "T_on [sqrt(d/g)]"
       values: {T5: {pulses.T_on: 5.0}, T20: {pulses.T_on: 20.0}}
