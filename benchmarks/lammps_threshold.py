@@ -129,13 +129,8 @@ def with_variant(cfg: dict, variant: str | None) -> dict:
 def model(cfg: dict, dt: float | None) -> dict:
     """The numbers LAMMPS needs, from the `dem` and `pulses` sections [reduced units]."""
     dem, p = cfg["dem"], cfg["pulses"]
-    c = dem["contact"]
-    k_t = c["k_t"] if c.get("k_t") is not None else 2.0 / 7.0 * c["k_n"]
-    mu_wall, mu_floor = wall_friction(c)
     f = dem["focus"]
-    return dict(k_n=float(c["k_n"]), e=float(c["e"]), mu=float(c["mu"]), k_t=float(k_t),
-                damping_t=float(c["damping_t"]), mu_wall=mu_wall, mu_floor=mu_floor,
-                L=(dem["box"]["L_x"], dem["box"]["L_y"], dem["box"]["L_z"]),
+    return dict(**contact_law(dem["contact"]), L=(dem["box"]["L_x"], dem["box"]["L_y"], dem["box"]["L_z"]),
                 sigma=(f["sigma_x"], f["sigma_y"], f["sigma_z"]), z0=float(f["z0"]), k=float(f["size_exponent"]),
                 g=float(dem["numerics"]["gravity"]), dt=float(dt if dt is not None else dem["numerics"]["dt"]),
                 skin=float(dem["numerics"]["skin"]),
@@ -143,11 +138,15 @@ def model(cfg: dict, dt: float | None) -> dict:
                 rest=dict(p["rest"]), unjam=dict(p["unjam"]))
 
 
-def wall_friction(contact: dict) -> tuple[float, float]:
-    """(mu_wall, mu_floor) [1]: the side walls' and top's friction, and the floor's; null falls back to
-    mu_wall, and mu_wall to the grains' mu (the engine's ContactParams)."""
-    mu_wall = float(contact["mu"] if contact.get("mu_wall") is None else contact["mu_wall"])
-    return mu_wall, float(mu_wall if contact.get("mu_floor") is None else contact["mu_floor"])
+def contact_law(c: dict) -> dict:
+    """The contact law's numbers from a `dem.contact` section, its nulls resolved as the engine's
+    ContactParams does: k_t null is 2/7 k_n, mu_wall null is mu (the side walls' and top's friction),
+    mu_floor null is mu_wall [reduced units]."""
+    mu_wall = float(c["mu"] if c.get("mu_wall") is None else c["mu_wall"])
+    return dict(k_n=float(c["k_n"]), e=float(c["e"]), mu=float(c["mu"]),
+                k_t=float(c["k_t"] if c.get("k_t") is not None else 2.0 / 7.0 * c["k_n"]),
+                damping_t=float(c["damping_t"]), mu_wall=mu_wall,
+                mu_floor=float(mu_wall if c.get("mu_floor") is None else c["mu_floor"]))
 
 
 def continuous_beta(e: float) -> float:
@@ -239,12 +238,7 @@ def check_params(m: dict, params_attr) -> list[str]:
     """Where the packing's recorded `dem` parameters differ from the config's (they should not)."""
     if not params_attr:
         return ["packing records no params"]
-    dem = json.loads(params_attr)["dem"]
-    c = dem["contact"]
-    k_t = c["k_t"] if c.get("k_t") is not None else 2.0 / 7.0 * c["k_n"]
-    mu_wall, mu_floor = wall_friction(c)
-    pairs = dict(k_n=c["k_n"], e=c["e"], mu=c["mu"], k_t=k_t, damping_t=c["damping_t"], mu_wall=mu_wall,
-                 mu_floor=mu_floor)
+    pairs = contact_law(json.loads(params_attr)["dem"]["contact"])
     return [f"{k}: packing {pairs[k]!r}, config {m[k]!r}" for k in pairs if not math.isclose(pairs[k], m[k])]
 
 
