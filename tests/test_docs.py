@@ -7,7 +7,8 @@ target is checked against the repository:
   ``docs/engine.md``, ``Makefile``, ...) must exist; a glob must match something. Paths under
   ``results/`` do not exist before a run, so they must match a path the workflow writes (a
   ``"results/..."`` string of the Snakefile, the rule files, the rule scripts or the benchmarks,
-  ``{wildcards}`` matching anything), or be a folder of one;
+  ``{wildcards}`` matching anything), or be a folder of one, or be tracked (a committed record such as
+  ``results/paper-scene/``); a file a run left on this disk counts for nothing, as a clean clone lacks it;
 * Snakemake rule names (``make_*``, ``run_*``, ``plot_*``, ``fit_*``, ``export_*``, ``tradeoff_*``)
   must be rules (:func:`rule_names`);
 * dotted config keys whose first part is a top-level section of ``src/grains/config.schema.yaml``
@@ -21,9 +22,11 @@ Fast: it reads text files, and builds the command line's parser once (no engine 
 from __future__ import annotations
 
 import argparse
+import fnmatch
 import functools
 import os
 import re
+import subprocess
 import sys
 from pathlib import Path
 
@@ -149,7 +152,7 @@ def results_path_is_written(path: str) -> bool:
     """A results/ path named by a page is one the workflow writes, or a folder of one. A path with a
     glob or a <placeholder> is checked by its folder up to the first such part."""
     patterns = output_patterns()
-    if path.rstrip("/") == RESULTS or repo_path_exists(path):   # a tracked folder of results/ (paper-scene)
+    if path.rstrip("/") == RESULTS or results_path_is_tracked(path):   # a committed record (paper-scene)
         return True
     if re.search(r"[*?<>]|\.\.\.", path):
         folder = re.split(r"[*?<>]|\.\.\.", path, maxsplit=1)[0]
@@ -162,6 +165,24 @@ def results_path_is_written(path: str) -> bool:
     if any(_normalized(p) == _normalized(path) for p in patterns):
         return True
     return any(p.startswith(path + "/") for p in patterns)   # a folder written without its slash
+
+
+@functools.cache
+def tracked_results() -> tuple[str, ...]:
+    """The files under results/ that the repository tracks (the committed records): all of results/ a
+    clean clone has, whatever a run has left on this disk."""
+    listing = subprocess.run(["git", "ls-files", "--", RESULTS], cwd=ROOT, capture_output=True, text=True,
+                             check=True)
+    return tuple(listing.stdout.split())
+
+
+def results_path_is_tracked(path: str) -> bool:
+    """A results/ path is a tracked file or a folder of one; <placeholders> and globs must match one."""
+    path = path.rstrip("/")
+    if re.search(r"[*?<>\[]", path):
+        pattern = re.compile(fnmatch.translate(re.sub(r"<[^<>]*>", "*", path)).removesuffix(r"\Z") + r"(/.*)?\Z")
+        return any(pattern.match(f) for f in tracked_results())
+    return any(f == path or f.startswith(path + "/") for f in tracked_results())
 
 
 def repo_path_exists(path: str) -> bool:
@@ -338,6 +359,25 @@ def test_the_checks_catch_what_does_not_exist(monkeypatch):
     code = "\n".join(code_texts(page))
     assert CLI.findall(code) == ["no-such-stage"] and "no-such-stage" not in cli_subcommands()
     assert MAKE.findall(code) == ["nothing-here"] and "nothing-here" not in make_targets()
+
+
+def test_a_results_file_only_on_this_disk_is_refused():
+    """A results/ file that a run left here but the repository does not track, under a folder no rule
+    writes, is refused (a clean clone lacks it); the committed records pass, globs included."""
+    probe = ROOT / RESULTS / "_untracked_probe" / "x.nc"
+    probe.parent.mkdir(parents=True, exist_ok=True)
+    try:
+        probe.write_text("")
+        assert not results_path_is_written("results/_untracked_probe/x.nc")
+        assert not results_path_is_written("results/_untracked_probe/")
+    finally:
+        probe.unlink()
+        probe.parent.rmdir()
+    assert results_path_is_tracked("results/paper-scene/provenance.nc")
+    assert results_path_is_tracked("results/paper-scene/figures/")
+    assert results_path_is_tracked("results/paper-scene/figures/*.png")
+    assert results_path_is_tracked("results/<record>/provenance.nc")
+    assert not results_path_is_tracked("results/paper-scene/nowhere.nc")
 
 
 def test_known_good_items_pass():
