@@ -101,8 +101,8 @@ def main():
     res_files = sorted((f / "stress" / "resolution").rglob("*.nc"))
     for path in res_files:
         res = io.read(path)
-        print(f"\n## Coarse-graining width, {path.parent.name} (P_DEM = {float(res.P_DEM):g}), "
-              f"pairs {dict(zip(res.outcome.values, res.n_pairs.values.tolist()))}")
+        pairs = ", ".join(f"{o} {n}" for o, n in zip(res.outcome.values.tolist(), res.n_pairs.values.tolist()))
+        print(f"\n## Coarse-graining width, {path.parent.name} (P_DEM = {float(res.P_DEM):g}), pairs: {pairs}")
         for d in res.definition.values:
             for w in res.width.values if d != "grain" else res.width.values[:1]:
                 s = res.sel(definition=d, width=w)
