@@ -176,20 +176,24 @@ def tracked_results() -> tuple[str, ...]:
     return tuple(listing.stdout.split())
 
 
+def as_glob(path: str) -> str | None:
+    """The glob a path with a glob or a <placeholder> stands for (each <placeholder> a *), else None."""
+    return re.sub(r"<[^<>]*>", "*", path).rstrip("/") if re.search(r"[*?<>\[]", path) else None
+
+
 def results_path_is_tracked(path: str) -> bool:
     """A results/ path is a tracked file or a folder of one; <placeholders> and globs must match one."""
-    path = path.rstrip("/")
-    if re.search(r"[*?<>\[]", path):
-        pattern = re.compile(fnmatch.translate(re.sub(r"<[^<>]*>", "*", path)).removesuffix(r"\Z") + r"(/.*)?\Z")
+    path, glob = path.rstrip("/"), as_glob(path)
+    if glob:
+        pattern = re.compile(fnmatch.translate(glob).removesuffix(r"\Z") + r"(/.*)?\Z")
         return any(pattern.match(f) for f in tracked_results())
     return any(f == path or f.startswith(path + "/") for f in tracked_results())
 
 
 def repo_path_exists(path: str) -> bool:
     """A repository path exists; <placeholders> and globs must match something."""
-    if re.search(r"[*?<>\[]", path):
-        return any(ROOT.glob(re.sub(r"<[^<>]*>", "*", path).rstrip("/")))
-    return (ROOT / path).exists()
+    glob = as_glob(path)
+    return any(ROOT.glob(glob)) if glob else (ROOT / path).exists()
 
 
 def declared_rules() -> set[str]:
