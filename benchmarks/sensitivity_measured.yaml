@@ -3,7 +3,7 @@
 # order, then the pair), the scans and the statistics at each moving variant's own threshold as shipped.
 #   snakemake --cores 2 sensitivity --configfile config/config.yaml benchmarks/sensitivity_measured.yaml
 #   python benchmarks/sensitivity_table.py      # the tables of docs/paper.md
-# The committed record (benchmarks/records/sensitivity/) was measured in four sessions; its table and figure
+# The committed record (benchmarks/records/sensitivity/) was measured in five sessions; its table and figure
 # are rebuilt from its per-variant thresholds by benchmarks/sensitivity_record.py.
 sensitivity:
   # the scans that stopped at config.yaml's 8 rounds (64 pulses) short of +-0.3 are continued to 32 rounds
