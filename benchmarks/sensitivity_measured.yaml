@@ -6,9 +6,6 @@
 # The committed record (benchmarks/records/sensitivity/) was measured in five sessions; its table and figure
 # are rebuilt from its per-variant thresholds by benchmarks/sensitivity_record.py.
 sensitivity:
-  # the scans that stopped at config.yaml's 8 rounds (64 pulses) short of +-0.3 are continued to 32 rounds
-  # (256 pulses); a scan resolved within 8 rounds stops where it stopped, so this changes no other variant
-  scan: {max_rounds: 32}
   choices:
     pile_height:
       label: "grains in the pile (its height)"

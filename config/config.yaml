@@ -66,7 +66,9 @@ fit: {scale: 1.0, n_bins: 400, level: 0.95, profile: true, seed: 1, n_pulses: 10
 # What the paper leaves open, measured (docs/paper.md): one choice at a time, each value its own adaptive scan
 # on packings 1 and 2 (a value that reaches the packing rains its own). On demand: snakemake --cores 2 sensitivity
 sensitivity:
-  scan: {P_DEM: [6.0, 16.0], max_rounds: 8}   # wider below than the main scan's (a variant may lower P_1/2 far), the same top; at most 64 pulses
+  # wider below than the main scan's (a variant may lower P_1/2 far), the same top; at most 256 pulses: a broad
+  # curve (w 0.4-0.7) needs 72-160 for +-0.3 on two packings, a steep one 24-64 (docs/paper.md)
+  scan: {P_DEM: [6.0, 16.0], max_rounds: 32}
   choices:
     pile_height:
       label: "grains in the pile (its height)"
