@@ -5,9 +5,10 @@ upward import or an import cycle between modules).
 =========  =========================================================  ===========================
 layer      modules                                                    holds
 =========  =========================================================  ===========================
-base       units, errors, io, schema, paths, _source, layers          reduced units, errors, the netCDF
-                                                                      reader/writer and provenance, the
-                                                                      config schema and its defaults,
+base       units, pinned, errors, io, schema, paths, _source,         reduced units, the transcendentals
+           layers                                                     pinned to the C library's, errors, the
+                                                                      netCDF reader/writer and provenance,
+                                                                      the config schema and its defaults,
                                                                       what the file names say
 dem        dem/                                                       the engine: parameters, state, contact
                                                                       laws, neighbours, integration, rainfall
@@ -17,10 +18,11 @@ pulses     pulses/                                                    the pulse 
                                                                       rest records and checkpoints
 tradeoff   tradeoff/                                                  the speed/accuracy study
 figures    figures/                                                   one builder per figure
-entry      config, variants, resources, export, inputs, stages, cli,  validation and the sensitivity study's
-           __main__                                                   variants, scheduler requests, the
+entry      config, variants, resources, export, inputs, publish,      validation and the sensitivity study's
+           reproduction, stages, cli, __main__                        variants, scheduler requests, the
                                                                       viewers' export, the checks of input
-                                                                      files, the stage table and the
+                                                                      files, the committed records and their
+                                                                      reproduction, the stage table and the
                                                                       command line
 =========  =========================================================  ===========================
 
@@ -28,14 +30,15 @@ The package's ``__init__`` belongs to the base layer.
 """
 
 LAYERS = (
-    ("base", ("__init__", "units", "errors", "io", "schema", "paths", "_source", "layers")),
+    ("base", ("__init__", "units", "pinned", "errors", "io", "schema", "paths", "_source", "layers")),
     ("dem", ("dem",)),
     ("analysis", ("analysis",)),
     ("model", ("model", "acoustics")),
     ("pulses", ("pulses",)),
     ("tradeoff", ("tradeoff",)),
     ("figures", ("figures",)),
-    ("entry", ("config", "variants", "resources", "export", "inputs", "publish", "stages", "cli", "__main__")),
+    ("entry", ("config", "variants", "resources", "export", "inputs", "publish", "reproduction", "stages",
+               "cli", "__main__")),
 )
 
 

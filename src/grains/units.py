@@ -23,6 +23,8 @@ A grain of diameter D (in d) has mass D^3 (in m): the density is fixed by m(d) =
 
 import numpy as np
 
+from grains.pinned import cube
+
 LENGTH = "d"
 MASS = "m"
 TIME = "sqrt(d/g)"
@@ -40,13 +42,14 @@ G_SI = 9.81  # [m s-2] standard gravity used to convert to SI
 
 
 def grain_mass(radius):
-    """Mass of a sphere of radius r [d] at the reference density: m = (2 r)^3  [m]."""
-    return (2.0 * np.asarray(radius)) ** 3
+    """Mass of a sphere of radius r [d] at the reference density: m = (2 r)^3  [m] (the C library's pow,
+    whatever SIMD numpy dispatches: grains.pinned)."""
+    return cube(2.0 * np.asarray(radius, float))
 
 
 def grain_volume(radius):
     """Volume of a sphere of radius r [d]: 4/3 pi r^3  [d^3]."""
-    return 4.0 / 3.0 * np.pi * np.asarray(radius, float) ** 3
+    return 4.0 / 3.0 * np.pi * cube(np.asarray(radius, float))
 
 
 def grain_inertia(radius):
@@ -57,7 +60,7 @@ def grain_inertia(radius):
 
 def grain_weight_si(d, rho):
     """Weight m g of a sphere of diameter d [m] and density rho [kg m-3]  [N]."""
-    return np.pi * rho * d**3 / 6.0 * G_SI
+    return np.pi * rho * cube(d) / 6.0 * G_SI
 
 
 def in_grain_weights(force, d, rho_o):

@@ -13,6 +13,7 @@ packing after the other (greedy), each given the outcomes of those already chose
 joint outcome of the round enumerated (k = 0..n pulses unjamming per chain), so two chains of a
 round never duplicate the information of one. A packing never repeats an amplitude: a chain from
 the same state at the same amplitude repeats itself pulse for pulse (the engine is deterministic).
+Its exponentials are grains.pinned's: the amplitudes it chooses are the next chains' inputs.
 """
 
 from __future__ import annotations
@@ -24,6 +25,7 @@ from scipy.special import log_expit
 from scipy.stats import binom
 
 from grains.errors import ConfigError
+from grains.pinned import exp
 
 
 @dataclass(frozen=True)
@@ -65,7 +67,7 @@ def posterior(prior: Prior, P, k, N) -> tuple[np.ndarray, np.ndarray, np.ndarray
     for P_j, k_j, N_j in zip(np.ravel(P), np.ravel(k), np.ravel(N), strict=True):
         z = (P_j - c) / w
         log_p += k_j * log_expit(z) + (N_j - k_j) * log_expit(-z)
-    p = np.exp(log_p - log_p.max())
+    p = exp(log_p - log_p.max())
     return c, w, p / p.sum()
 
 
@@ -84,7 +86,7 @@ def centre_interval(c, p, level: float = 0.95) -> tuple[float, float, float]:
 def outcome_likelihoods(P: float, n: int, c, w) -> np.ndarray:
     """(n + 1, H): the probability that k = 0..n of a chain's n pulses at amplitude P unjam, under
     each hypothesis (c, w)."""
-    phi = 1.0 / (1.0 + np.exp(-(P - c) / w))
+    phi = 1.0 / (1.0 + exp(-(P - c) / w))
     return binom.pmf(np.arange(n + 1)[:, None], n, phi[None, :])
 
 

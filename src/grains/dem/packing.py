@@ -28,6 +28,7 @@ from grains.dem.params import (BoxParams, DEMParams, FillParams, PackingParams, 
 from grains.dem.rest import settle
 from grains.dem.state import GrainState
 from grains.errors import SimulationError
+from grains.pinned import cube
 
 LOG = logging.getLogger("grains")
 
@@ -78,7 +79,7 @@ def rainfall(params: DEMParams, rain: RainParams, rest: RestCriterion, seed: int
     layer_bottom = box.L_z - rain.layer
     lo, hi = _centres_inside(box, radii.max(), layer_bottom, box.L_z)
     layer_volume = box.L_x * box.L_y * rain.layer
-    batch = max(1, int(rain.fraction * layer_volume / (np.pi / 6.0 * np.mean(diameters**3))))
+    batch = max(1, int(rain.fraction * layer_volume / (np.pi / 6.0 * np.mean(cube(diameters)))))
 
     sim = None
     placed = 0
@@ -162,7 +163,7 @@ def dilute_fill(params: DEMParams, fill: FillParams, rest: RestCriterion, seed: 
 def fill_height(box: BoxParams, fill: FillParams, diameters: np.ndarray) -> float:
     """Height of the column of the box's section that holds the grains of these diameters [d] at the
     volume fraction fill.fraction [d]."""
-    return float(np.sum(np.pi / 6.0 * diameters**3) / (box.L_x * box.L_y * fill.fraction))
+    return float(np.sum(np.pi / 6.0 * cube(diameters)) / (box.L_x * box.L_y * fill.fraction))
 
 
 def prepared(params: DEMParams, packing: PackingParams, rest: RestCriterion, seed: int, threads: int = 1):

@@ -15,6 +15,7 @@ import numpy as np
 
 from grains.dem.restitution import contact_masses, continuous_damping_ratio, discrete_damping_ratio
 from grains.errors import ConfigError
+from grains.pinned import cube
 
 
 def _require(ok: bool, name: str, value, allowed: str) -> None:
@@ -454,7 +455,7 @@ def draw_diameters(grains: GrainParams, rng: np.random.Generator) -> np.ndarray:
 def check_rain_fits(params: DEMParams, rain: RainParams, diameters: np.ndarray) -> None:
     """The settled pile (at a packing fraction of 0.55, a loose bound) must stay below the layer."""
     box = params.box
-    height = np.sum(np.pi / 6.0 * diameters**3) / (0.55 * box.L_x * box.L_y)
+    height = np.sum(np.pi / 6.0 * cube(diameters)) / (0.55 * box.L_x * box.L_y)
     layer_bottom = box.L_z - rain.layer
     if height > layer_bottom - 1.0:
         raise ConfigError(f"dem.box.L_z = {box.L_z:g}: {len(diameters)} grains pile up to about {height:.3g} d, "

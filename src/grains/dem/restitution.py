@@ -25,7 +25,8 @@ give exp(pi ln rho / theta), the decay of the free discrete oscillation over hal
 (:func:`eigenvalue_restitution`). That is the phase mean only to first order: 0.9 % off it at e = 0.5 and
 Omega = 0.4.
 
-Pure Python and numpy: the config check reads it (grains.dem.params), and no compiled kernel is loaded.
+Its transcendentals are grains.pinned's (the C library's, whatever SIMD numpy dispatches): the table it
+builds enters every contact of a run, and one ulp of it is another trajectory.
 """
 
 from __future__ import annotations
@@ -35,6 +36,8 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+
+from grains.pinned import arctan2, cos, exp, log, power, sin, tan
 
 
 def continuous_damping_ratio(e: float) -> float:
@@ -52,22 +55,22 @@ def _step_map(beta, omega_dt):
                          f"eigenvalues only for 0 <= beta < 1 - omega dt / 2")
     rho = np.sqrt(1.0 - 2.0 * beta * omega_dt)
     # 4 det - trace^2 = Omega^2 (4 - (2 beta + Omega)^2), written so for small Omega
-    theta = np.arctan2(omega_dt * np.sqrt(4.0 - (2.0 * beta + omega_dt) ** 2),
-                       2.0 - 2.0 * beta * omega_dt - omega_dt**2)
+    theta = arctan2(omega_dt * np.sqrt(4.0 - (2.0 * beta + omega_dt) ** 2),
+                    2.0 - 2.0 * beta * omega_dt - omega_dt**2)
     return rho, theta
 
 
 def eigenvalue_restitution(beta, omega_dt):
     """exp(pi ln rho / theta) [1]: decay of the free discrete oscillation over half its period."""
     rho, theta = _step_map(beta, omega_dt)
-    return np.exp(np.pi * np.log(rho) / theta)
+    return exp(np.pi * log(rho) / theta)
 
 
 def _overlap_coefficients(beta, omega_dt, rho, theta, s):
     """(A, B) of delta_(1+k) = rho^k (A cos k theta + B sin k theta), in units of W_0, for entry phase s."""
     a = 1.0 - s
     second = a * (1.0 - omega_dt**2) + 1.0 - 2.0 * beta * omega_dt     # delta_2 = delta_1 + W_1
-    return a, (second / rho - a * np.cos(theta)) / np.sin(theta)
+    return a, (second / rho - a * cos(theta)) / sin(theta)
 
 
 def collision(beta, omega_dt, s) -> tuple[np.ndarray, np.ndarray]:
@@ -80,10 +83,10 @@ def collision(beta, omega_dt, s) -> tuple[np.ndarray, np.ndarray]:
     beta, omega_dt, s = np.broadcast_arrays(*(np.asarray(v, float) for v in (beta, omega_dt, s)))
     rho, theta = _step_map(beta, omega_dt)
     a, b = _overlap_coefficients(beta, omega_dt, rho, theta, s)
-    k_exit = np.ceil((np.arctan2(b, a) + 0.5 * np.pi) / theta)       # first k with delta_(1+k) <= 0
+    k_exit = np.ceil((arctan2(b, a) + 0.5 * np.pi) / theta)       # first k with delta_(1+k) <= 0
 
     def overlap(k):
-        return rho**k * (a * np.cos(k * theta) + b * np.sin(k * theta))
+        return power(rho, k) * (a * cos(k * theta) + b * sin(k * theta))
 
     last, after = overlap(k_exit - 1.0), overlap(k_exit)
     return last - after, k_exit + last / (last - after) - s
@@ -102,12 +105,12 @@ def mean_restitution(beta, omega_dt) -> np.ndarray:
     rho, theta = _step_map(beta, omega_dt)
     a0, b0 = _overlap_coefficients(beta, omega_dt, rho, theta, np.zeros_like(beta))
     a1, b1 = _overlap_coefficients(beta, omega_dt, rho, theta, np.ones_like(beta))   # a1 = 0, b1 > 0
-    first = np.floor((np.arctan2(b0, a0) + 0.5 * np.pi) / theta) + 1.0
+    first = np.floor((arctan2(b0, a0) + 0.5 * np.pi) / theta) + 1.0
     k = first[..., None] + np.arange(PIECES)
     if np.any(k[..., -1] * theta < np.pi):
         raise ValueError(f"omega dt = {omega_dt!r}: more than {PIECES} exit steps over the entry phases")
     reached = k * theta[..., None] < np.pi
-    t = np.tan(np.where(reached, k * theta[..., None] - 0.5 * np.pi, 0.0))
+    t = tan(np.where(reached, k * theta[..., None] - 0.5 * np.pi, 0.0))
     # B / A = t on the line (A, B) = (1 - s) (a0, b0) + s (a1, b1)
     cut = (t * a0[..., None] - b0[..., None]) / ((b1 - b0)[..., None] - t * (a1 - a0)[..., None])
     edges = np.concatenate([np.zeros(cut.shape[:-1] + (1,)), np.where(reached, cut, 1.0),
@@ -184,4 +187,4 @@ def damping_table(e: float, k_n: float, dt: float, m_light: float, m_heavy: floa
 def contact_masses(d_min: float, d_max: float) -> tuple[float, float]:
     """Lightest and heaviest effective mass of a contact between grains of diameters in [d_min, d_max]
     and the walls [m]: two grains of d_min (d_min^3 / 2) and a grain of d_max on a wall (d_max^3)."""
-    return 0.5 * d_min**3, d_max**3
+    return 0.5 * math.pow(d_min, 3.0), math.pow(d_max, 3.0)
