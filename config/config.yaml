@@ -104,4 +104,6 @@ sensitivity:
     rest_test:
       label: "rest test between pulses"
       values: {strict_energy: {pulses.rest.ke_per_grain: 1.0e-7}}   # ten times stricter in energy; not also in speed: a grain rolling on the floor at 0.0057 holds its speed (docs/paper.md)
-publish: {folder: results/paper-scene}   # the figures and their small datasets, committed (README)
+publish: # the figures and their small datasets, committed (README)
+  folder: results/paper-scene
+  title: "config/config.yaml, the default: the paper's scene at this engine's amplitudes"

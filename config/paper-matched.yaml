@@ -55,4 +55,6 @@ stress:
   chains: {x0: 0.0, half_width: 0.5}
 fit: {scale: 1.0, n_bins: 400, level: 0.95, profile: true, seed: 1, n_pulses: 1000, n_realizations: 20,
       n_P: 41, cycle_realizations: 200}
-publish: {folder: results/paper-matched}   # its figures and small datasets, committed beside results/paper-scene/
+publish: # its figures and small datasets, committed beside results/paper-scene/
+  folder: results/paper-matched
+  title: "config/paper-matched.yaml: the paper's scene with the focus 2 d above the floor, at the paper's amplitudes"

@@ -34,6 +34,13 @@ def test_a_fresh_copy_is_not_stale_and_its_record_names_every_file(folder):
     assert record.file.values.tolist() == ["statistics/phi.nc", "figures/fig.png"]
     assert record.sha256.values[1] == publish.sha256(out / "figures" / "fig.png")
     assert io.read(out / "statistics" / "phi.nc").a.values.tolist() == [0.0, 1.0, 2.0]
+    assert record.attrs["title"] == f"The committed result {out.as_posix()}"    # no publish.title in the config
+    assert record.attrs["cpu_model"] and record.attrs["cpu_libm"]
+
+
+def test_the_record_is_titled_after_its_config(tmp_path):
+    config = {"publish": {"folder": "results/x", "title": "config/x.yaml: the x scene"}}
+    assert publish.publish([], [], {}, config, tmp_path).attrs["title"] == "config/x.yaml: the x scene"
 
 
 def test_every_difference_is_named(folder):

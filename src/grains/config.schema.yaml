@@ -253,9 +253,10 @@ properties:
     type: object
     additionalProperties: false
     required: [folder]
-    description: "the default run's figures (PNG) and the small datasets they are drawn from, copied with their provenance into a folder the repository tracks (config/config.yaml only)"
+    description: "the run's figures (PNG) and the small datasets they are drawn from, copied with their provenance into a folder the repository tracks (the shipped configs' records)"
     properties:
       folder: {type: string, pattern: "^results/[A-Za-z0-9_-]+$", description: "the folder, results/<name> (letters, digits, _ and -)"}
+      title: {type: string, minLength: 1, description: "what the record is, in one line: its provenance title, naming the config that makes it (default: the folder's name)"}
   model:
     type: object
     additionalProperties: false

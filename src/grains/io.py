@@ -5,7 +5,7 @@ job never leaves a half-written file where a good one was. Every variable must c
 and ``long_name``; reduced quantities are plain numbers (``units = "1"``) with their scale in the
 non-standard attribute ``reduced_units`` (see :mod:`grains.units`). Global attributes record the
 provenance: the parameters as canonical JSON, package version and source hash, versions of the
-numerical stack, seed and thread count.
+numerical stack, the machine (``cpu_*``: :func:`machine`), seed and thread count.
 
 The files follow CF-1.11 (``tests/test_cf.py`` runs a CF checker on every file of the tiny workflow):
 
@@ -29,6 +29,7 @@ import datetime as _dt
 import json
 import logging
 import os
+import platform
 import subprocess
 import sys
 from pathlib import Path
@@ -107,6 +108,35 @@ def package_versions() -> dict[str, str]:
     }
 
 
+def machine() -> dict[str, str]:
+    """What a run's last bits can depend on, beyond the package versions: ``cpu_model`` (the processor, from
+    /proc/cpuinfo where there is one), ``cpu_simd`` (the SIMD extensions numpy's dispatch found and uses,
+    after NPY_DISABLE_CPU_FEATURES), ``cpu_numba_target`` (the CPU numba compiles the kernels for, and
+    whether it fuses multiply-adds) and ``cpu_libm`` (the C library whose transcendentals the engine's
+    inputs are pinned to, grains.pinned)."""
+    import llvmlite.binding as llvm
+    import numba
+    from numpy._core._multiarray_umath import __cpu_dispatch__, __cpu_features__
+
+    model = platform.processor() or platform.machine()
+    with contextlib.suppress(OSError):
+        names = [line.split(":", 1)[1].strip() for line in Path("/proc/cpuinfo").read_text().splitlines()
+                 if line.startswith("model name")]
+        model = names[0] if names else model
+    named = numba.config.CPU_NAME not in (None, "host")     # NUMBA_CPU_NAME: another target than this CPU
+    target = numba.config.CPU_NAME if named else llvm.get_host_cpu_name()
+    features = numba.config.CPU_FEATURES if named else llvm.get_host_cpu_features().flatten()
+    fma = ("LLVM's features of that CPU" if features is None
+           else f"{'with' if '+fma' in features.split(',') else 'without'} fused multiply-add")
+    libc = " ".join(platform.libc_ver()).strip() or "unknown"
+    return {
+        "cpu_model": model,
+        "cpu_simd": " ".join(f for f in __cpu_dispatch__ if __cpu_features__.get(f)) or "baseline only",
+        "cpu_numba_target": f"{target} ({fma})",
+        "cpu_libm": libc,
+    }
+
+
 def git_describe() -> str:
     """``git describe --always --dirty`` of the checkout holding the package, or "unknown"."""
     try:
@@ -133,6 +163,7 @@ def provenance(params: dict | None = None, *, seed: int | None = None, threads: 
         "grains_version": grains.__version__,
         "grains_source_hash": grains.SOURCE_HASH,
         "package_versions": canonical_json(package_versions()),
+        **machine(),
         "references": "P. Lidon, N. Taberlet, S. Manneville, Grains unchained: local fluidization of a "
         "granular packing by focused ultrasound, Soft Matter (2016)",
         "history": f"{_dt.datetime.now(_dt.timezone.utc).isoformat(timespec='seconds')} grains",

@@ -1,10 +1,13 @@
-"""The default run's result, kept in the repository: the figures as PNG and the small datasets they are
-drawn from, copied into one tracked folder with a provenance record, ``provenance.nc``, that says what
-made them: the code hash of every stage and figure of the run, the layered config, the git description
-and the package versions, and the sha256 of every copied file.
+"""A run's result, kept in the repository (``publish.folder``; ``publish.title`` names its config): the
+figures as PNG and the small datasets they are drawn from, copied into one tracked folder with a
+provenance record, ``provenance.nc``, that says what made them: the code hash of every stage and figure
+of the run, the layered config, the git description, the package versions and the machine, and the
+sha256 of every copied file.
 
 :func:`stale` compares such a folder with the present code and config: a reader (or the test of the
-folder) learns whether the committed pictures are those the present code would draw.
+folder) learns whether the committed pictures are those the present code would draw. :func:`made_by`
+names the commit a record was published from, and :func:`codes_at` what that commit's code and config
+would record, so that a record kept while its remake is pending is checked against its own commit.
 """
 
 from __future__ import annotations
@@ -15,6 +18,9 @@ import logging
 import os
 import shutil
 import subprocess
+import sys
+import tarfile
+import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -39,7 +45,8 @@ def publish(sources: list, targets: list, codes: dict, config: dict, folder) -> 
     folder = Path(folder)
     # what made the copies: the folder's own files are left out of the checkout's state, since Snakemake
     # deletes them before this job and the copies change them (else every publication reads as dirty)
-    attrs = io.provenance({"config": config}, title="The default run's committed result", extra={"codes": codes})
+    title = config.get("publish", {}).get("title", f"The committed result {folder.as_posix()}")
+    attrs = io.provenance({"config": config}, title=title, extra={"codes": codes})
     attrs["source"] = f"{attrs['source'].rsplit(', git ', 1)[0]}, git {checkout_state(folder)})"
     if attrs["source"].endswith("-dirty)"):
         LOG.warning("publishing from a checkout with uncommitted changes (%s): the record names no commit; "
@@ -102,3 +109,33 @@ def stale(folder, codes: dict, config: dict) -> list[str]:
         elif sha256(path) != digest:
             out.append(f"{name}: its bytes differ from the record's sha256")
     return out
+
+
+def made_by(folder) -> str:
+    """The commit a record was published from, as its provenance's ``source`` names it (``git <commit>``);
+    FileError where the record names none or was published from a dirty checkout."""
+    record = Path(folder) / PROVENANCE
+    source = io.read(record).attrs["source"]
+    commit = source.rsplit(", git ", 1)[-1].rstrip(")")
+    if source.count(", git ") != 1 or commit in ("unknown", "") or commit.endswith("-dirty"):
+        raise FileError(f"{record}: source = {source!r} names no clean commit; publish it again from a clean "
+                        f"checkout")
+    return commit
+
+
+def codes_at(commit: str, config_files: list[str], repo) -> tuple[dict, dict]:
+    """(codes, config): the stage and figure code hashes and the layered config that the package and the
+    config files (paths in the repository) of ``commit`` of the git repository ``repo`` give, computed by
+    that commit's own package in a subprocess."""
+    with tempfile.TemporaryDirectory() as tmp:
+        archive = Path(tmp) / "tree.tar"
+        subprocess.run(["git", "archive", "--format=tar", "-o", str(archive), commit, "src/grains", "config"],
+                       cwd=repo, check=True, capture_output=True, timeout=60)
+        with tarfile.open(archive) as tar:
+            tar.extractall(tmp, filter="data")
+        code = ("import json, sys; from grains import config, stages; c = config.load(*sys.argv[1:]); "
+                "print(json.dumps({'codes': stages.run_codes(c), 'config': c}))")
+        out = subprocess.run([sys.executable, "-c", code, *config_files], cwd=tmp, check=True, text=True,
+                             capture_output=True, timeout=300, env={**os.environ, "PYTHONPATH": str(Path(tmp) / "src")})
+    made = json.loads(out.stdout.strip().splitlines()[-1])
+    return made["codes"], made["config"]

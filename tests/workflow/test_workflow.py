@@ -35,6 +35,7 @@ def test_tiny_run_makes_every_figure_and_cf_datasets(tiny):
             attrs = {**inherited.get(name, {}), **var.attrs}
             assert "units" in attrs and "long_name" in attrs, f"{path.name}:{name}"
         assert "grains_source_hash" in ds.attrs and "package_versions" in ds.attrs, path.name
+        assert {"cpu_model", "cpu_simd", "cpu_numba_target", "cpu_libm"} <= set(ds.attrs), path.name
         ds.close()
     assert not any((tiny / "results" / "checkpoints").rglob("*.nc"))  # removed on success
 
