@@ -29,6 +29,13 @@ def settled():
 
 
 @pytest.fixture(scope="session")
+def rainfalls(settled):
+    """The same scene rained and settled with seeds 7 (``settled``), 8 and 9: a test of the physics of a
+    random packing holds on several realizations, not on one."""
+    return {7: settled, **{seed: rainfall(SMALL, RAIN, STRICT_REST, seed=seed, threads=1) for seed in (8, 9)}}
+
+
+@pytest.fixture(scope="session")
 def regime_maps():
     """Stage maps (grains.analysis.series.stress_maps_stage) of three synthetic series, one per regime of
     Fig. 7: unjamming probability 5 %, 50 %, 95 % at P_DEM = 9, 10, 11 (20 rest states, 400 grains)."""

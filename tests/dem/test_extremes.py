@@ -426,27 +426,44 @@ def test_grains_outside_the_checked_size_range_are_refused():
 
 
 # ----------------------------------------------------------------------------- long run
-def _contacts(sim) -> np.ndarray:
-    """Number of grain and wall contacts of each grain."""
+def _contacts(sim) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(count, i, j): the number of grain and wall contacts of each grain, and the grain pairs in contact."""
     state = sim.state()
     count = np.bincount(state.contact_i, minlength=sim.n) + np.bincount(state.contact_j, minlength=sim.n)
-    return count + np.count_nonzero(np.abs(state.wall_force).sum(axis=2), axis=1)
+    return count + np.count_nonzero(np.abs(state.wall_force).sum(axis=2), axis=1), state.contact_i, state.contact_j
+
+
+def held_grains(sim) -> np.ndarray:
+    """The grains the contact network holds: three contacts or more (walls counted), none of them with a
+    rattler. A sphere on two contacts, the floor and one neighbour, has a rolling mode that keeps both
+    (it rolls round the neighbour: nothing resists rolling), and a rattler's neighbour carries what its
+    rolling changes in their contact force."""
+    count, i, j = _contacts(sim)
+    rattler = count < 3
+    beside = np.zeros(sim.n, bool)
+    beside[i[rattler[j]]] = beside[j[rattler[i]]] = True
+    return ~rattler & ~beside
 
 
 @pytest.mark.slow
-def test_settled_packing_does_not_creep_over_a_million_steps(settled):
-    """1e6 steps (500 sqrt(d/g)) of the 250-grain packing without forcing (about 35 s on one core).
-    Grains held by two or more contacts move less than 1e-6 d: the elastic response to the residual
-    net forces that the rest criterion allows is 1e-4 m g / k_n = 1e-8 d per contact (9e-8 d measured,
-    collectively), so anything beyond would be creep. Rattlers (a single contact: one grain rolls to and
-    fro on the floor in its cage, as nothing resists rolling) move less than 0.5 d, their rest speed
-    bound 1e-3 times the duration. The walls carry the weight (1e-4 relative: net forces below 1e-4 m g
-    per grain) with no net horizontal force."""
-    sim = Simulation(settled.params, settled.state(), threads=1)
-    x0, held = sim.x.copy(), _contacts(sim) >= 2
+@pytest.mark.parametrize("seed", [7, 8])
+def test_settled_packing_does_not_creep_over_a_million_steps(rainfalls, seed):
+    """1e6 steps (500 sqrt(d/g)) of the 250-grain packing without forcing (about 40 s on one core each),
+    seeds 7 and 8. The grains the network holds (held_grains) move less than 5e-6 d: the elastic response to
+    the residual net forces that the rest criterion allows is 1e-4 m g / k_n = 1e-8 d per contact (7e-8 d
+    measured, collectively, nearly all in the first half: 1e-11 d over the second), and to a rolling
+    rattler's changing contact force beyond its neighbours 5e-7 d (seed 7 as rained with AVX-512's last
+    bits: a grain on the floor and one neighbour rolls 7e-3 d at 1e-5 sqrt(g d) and drives the grains
+    beyond its neighbour by 5e-7 d, as much over the second half as over the first); a drift of 1e-8 d per
+    sqrt(d/g), creep, would reach the bound. Rattlers move less than 0.5 d, their rest speed bound 1e-3 times
+    the duration. The walls carry the weight (1e-4 relative: net forces below 1e-4 m g per grain) with no
+    net horizontal force."""
+    sim = Simulation(rainfalls[seed].params, rainfalls[seed].state(), threads=1)
+    x0, held = sim.x.copy(), held_grains(sim)
+    assert held.sum() > 0.8 * sim.n
     sim.advance(1_000_000)
     moved = np.linalg.norm(sim.x - x0, axis=1)
-    assert moved[held].max() < 1.0e-6
+    assert moved[held].max() < 5.0e-6
     assert moved[~held].max(initial=0.0) < 0.5
     weight = float(sim.m.sum())
     walls = sim.wall_forces()

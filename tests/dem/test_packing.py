@@ -134,25 +134,30 @@ def test_a_dilute_fill_comes_to_rest_in_the_scenes_box_beside_the_rainfall(settl
 
 
 @pytest.mark.parametrize("method", ["rain", "fill"])
-def test_a_frictionless_preparation_is_returned_at_rest_with_the_runs_friction(settled, method):
+def test_a_frictionless_preparation_is_returned_at_rest_with_the_runs_friction(rainfalls, method):
     """packing.mu = 0 on every contact while the packing is poured and settles (config/config.yaml's
     rest test: a frictionless packing creeps on below STRICT_REST), then settled again with the run's
     mu = 0.1: at rest under that friction, every contact within its Coulomb cap (1e-12) and some on it,
-    and denser than the frictional rainfall by more than 0.005 (seed 7: 0.603 rained and 0.601 filled
-    against 0.587; 0.599-0.604 against 0.589 on seeds 8 and 9)."""
-    params = settled.params
+    on each of three seeds; and denser than the frictional rainfall of the same seed, beyond what
+    separates two realizations: the mean gain over the seeds exceeds three standard errors (seeds 7-9:
+    gains 0.010-0.016; a 250-grain pile's packing fraction varies by about 0.005 from one realization to
+    the next, and seed 7 as rained with AVX-512's last bits gained 0.004 only)."""
     frictionless = PackingParams(method=method, rain=RainParams(layer=5.0), mu=0.0)
-    sim = prepared(params, frictionless, CONFIG_REST, seed=7)
-    assert sim.params == params and "resettle" in sim.phase_cost
-    assert is_still(sim, CONFIG_REST)
-    state = sim.state()
-    n = sim.x[state.contact_i] - sim.x[state.contact_j]
-    n /= np.linalg.norm(n, axis=1)[:, None]
-    f_n = np.einsum("ij,ij->i", state.contact_force, n)
-    f_t = np.linalg.norm(state.contact_force - f_n[:, None] * n, axis=1)
-    assert np.all(f_t <= params.contact.mu * np.abs(f_n) * (1 + 1e-12) + 1e-15)
-    assert np.max(f_t / np.abs(f_n)) > 0.5 * params.contact.mu        # the run's friction is mobilized
-    assert _packing_fraction(sim) > _packing_fraction(settled) + 0.005
+    gains = []
+    for seed, frictional in rainfalls.items():
+        params = frictional.params
+        sim = prepared(params, frictionless, CONFIG_REST, seed=seed)
+        assert sim.params == params and "resettle" in sim.phase_cost
+        assert is_still(sim, CONFIG_REST)
+        state = sim.state()
+        n = sim.x[state.contact_i] - sim.x[state.contact_j]
+        n /= np.linalg.norm(n, axis=1)[:, None]
+        f_n = np.einsum("ij,ij->i", state.contact_force, n)
+        f_t = np.linalg.norm(state.contact_force - f_n[:, None] * n, axis=1)
+        assert np.all(f_t <= params.contact.mu * np.abs(f_n) * (1 + 1e-12) + 1e-15)
+        assert np.max(f_t / np.abs(f_n)) > 0.5 * params.contact.mu        # the run's friction is mobilized
+        gains.append(_packing_fraction(sim) - _packing_fraction(frictional))
+    assert np.mean(gains) > 3.0 * np.std(gains, ddof=1) / np.sqrt(len(gains)), gains
 
 
 def test_a_fill_that_settles_above_the_top_wall_is_stopped_naming_the_height():
