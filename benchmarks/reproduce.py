@@ -37,7 +37,12 @@ def main():
     if "publish" not in config:
         ap.error(f"{args.config[-1]}: no publish section, so no record to compare with")
     record = ROOT / config["publish"]["folder"]
+    if not (record / "provenance.nc").is_file():
+        ap.error(f"publish.folder = {config['publish']['folder']}: {record} holds no committed record "
+                 f"(no provenance.nc) to compare with")
     results = args.results
+    if results is not None and not results.is_dir():
+        ap.error(f"--results {results}: no such folder")
     if args.run is not None:
         args.run.mkdir(parents=True, exist_ok=True)
         subprocess.run([str(Path(sys.executable).with_name("snakemake")), "--cores", str(args.cores),

@@ -81,7 +81,8 @@ def dispatched_calls(source: str) -> list[tuple[int, str]]:
     def visit(node):
         if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)) and _compiled(node):
             return
-        if isinstance(node, ast.Attribute) and node.attr in DISPATCHED and getattr(node.value, "id", "") in {"np", "numpy"}:
+        if (isinstance(node, ast.Attribute) and node.attr in DISPATCHED
+                and getattr(node.value, "id", "") in {"np", "numpy"}):
             found.append((node.lineno, f"np.{node.attr}"))
         if isinstance(node, ast.BinOp) and isinstance(node.op, ast.Pow) and not (
                 isinstance(node.right, ast.Constant) and node.right.value == 2):

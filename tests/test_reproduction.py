@@ -3,6 +3,8 @@ rerun against them where the bits differ."""
 
 import math
 import shutil
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -67,3 +69,16 @@ def test_a_rerun_with_other_outcomes_is_held_to_the_records_interval(tmp_path):
     rows = {row[0]: row[3] for row in reproduction.compare(record, same)}
     assert rows == {name: "consistent", "scan: P_1/2": "missing"}
     assert {row[0]: row[3] for row in reproduction.compare(record, every)}[name] == "differs"
+
+
+def test_the_script_holds_a_run_against_its_record_and_refuses_a_config_without_one(tmp_path):
+    script = [sys.executable, str(ROOT / "benchmarks" / "reproduce.py")]
+    out = subprocess.run(script + ["--config", str(ROOT / "config" / "config.yaml"), "--results", str(RECORD)],
+                         capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.splitlines()[-1].endswith("0 differs, 0 missing")
+    (tmp_path / "c.yaml").write_text("publish: {folder: results/nowhere}\n")
+    out = subprocess.run(script + ["--config", str(ROOT / "config" / "config.yaml"), "--config", str(tmp_path / "c.yaml"),
+                                   "--results", str(RECORD)],
+                         capture_output=True, text=True, timeout=120)
+    assert out.returncode == 2 and "publish.folder = results/nowhere" in out.stderr
