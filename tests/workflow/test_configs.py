@@ -149,6 +149,17 @@ def test_documented_command_plans_its_config_alone(repo, words):
     assert {f"plot_{name}" for name in FIGURES if name != "fig_scan" or "run_scan_chain" in jobs} <= set(jobs)
 
 
+@pytest.mark.slow
+def test_the_sensitivity_target_dry_runs_on_the_default_config_printing_every_job(repo):
+    """`snakemake -n --cores 2 sensitivity` as the README gives it: every job printed with its resources,
+    the statistics' request among them before the checkpoint that names the variants has run (it crashed
+    there with Snakemake's AttributeError: 'int' object has no attribute 'constrain')."""
+    text = dry_run(repo, ["--cores", "2", "sensitivity"])
+    jobs = planned(text)
+    assert {"sensitivity_design", "sensitivity_table", "sensitivity_statistics", "plot_fig_sensitivity"} <= set(jobs)
+    assert "rule sensitivity_statistics:" in text and "Traceback" not in text
+
+
 def _override_example() -> tuple[str, list[str]]:
     """The override file of config/README.md and the command it is run with there."""
     text = (ROOT / "config" / "README.md").read_text()

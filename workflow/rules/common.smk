@@ -311,12 +311,14 @@ def variant_series(kind):
 
 def variant_series_job(key):
     """A scheduler request for reading the variants' series one after another: the largest scene's memory,
-    the sum of their times."""
+    the sum of their times, over every variant that can get a series (an upper bound where only those that
+    move P_1/2 do). Not from the checkpoint that names them: a dry run evaluates the request when it prints
+    the job, before that checkpoint has run, and Snakemake cannot defer a request."""
 
     def request(wildcards):
         jobs = [
             grains_resources.series_analysis_job(grains_config.variant_config(config, v), 1)
-            for v in series_variants()
+            for v in grains_variants.variants(config)
         ]
         jobs = jobs or [LIGHT_JOB]
         return max(j[key] for j in jobs) if key == "mem_mb" else sum(j[key] for j in jobs)
