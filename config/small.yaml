@@ -6,7 +6,7 @@
 # scene (20 pulses each), phi = 0 up to P_DEM = 5.5, 0.25 at 5.75, 0.75 at 6.0 (intermittent), 0.95 at
 # 6.25, 1 from 6.5 on; the sweep's second cycles show the hysteresis loop (3 packings: A_phi = 0.23 +- 0.08,
 # P+ = 6.48, P- = 6.33). Settings justified by the speed/accuracy study (docs/speed-accuracy.md, the
-# `tradeoff` section below: snakemake --cores 2 --configfile config/small.yaml tradeoff).
+# `tradeoff` section below: snakemake --cores 2 tradeoff --configfile config/small.yaml).
 # Reduced units: lengths in d, masses in m, time in sqrt(d/g), forces in m g. Every key is checked
 # against src/grains/config.schema.yaml; floats carry a dot (1.0e+4) so YAML reads them as numbers.
 dem:
