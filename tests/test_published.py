@@ -19,9 +19,8 @@ PUBLISHING = [p.name for p in sorted((ROOT / "config").glob("*.yaml")) if "publi
 # records kept at the commit that made them while their remake is pending: config -> why
 LAGGING = {
     "paper.yaml": "made before the engine's inputs were pinned to the C library's transcendentals (grains.pinned) "
-                  "and before provenance named the machine; the present code gives its values on the default's and "
-                  "the matched scene's records bit for bit, and its remake at the paper's statistics costs 5.3 "
-                  "core-hours",
+                  "and before provenance named the machine; remade, the default's record kept every trajectory "
+                  "bit for bit, and this one's remake at the paper's statistics costs 5.3 core-hours",
 }
 
 
