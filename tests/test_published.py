@@ -8,6 +8,8 @@ against the commit its provenance names (that commit's code and config made ever
 present-code test is expected to fail until it is remade, when the strict xfail turns the pass into a
 failure that asks for its removal from the list."""
 
+import subprocess
+
 import pytest
 
 from grains import config as grains_config
@@ -48,6 +50,9 @@ def test_the_committed_result_is_small(name):
 def test_a_lagging_record_is_the_result_of_the_commit_it_names(name):
     folder = ROOT / grains_config.load(ROOT / "config" / name)["publish"]["folder"]
     commit = publish.made_by(folder)
+    known = subprocess.run(["git", "cat-file", "-e", f"{commit}^{{commit}}"], cwd=ROOT, capture_output=True)
+    if known.returncode != 0:
+        pytest.skip(f"commit {commit} is not in this clone's history (a shallow clone?): the check reads its tree")
     codes, config = publish.codes_at(commit, [f"config/{name}"], ROOT)
     found = publish.stale(folder, codes, config)
     assert not found, f"{folder.name} is not what commit {commit}'s code and config/{name} made:\n" + "\n".join(found)
